@@ -1,0 +1,40 @@
+# bpmwave study pipeline: packing -> wave injection -> wave extraction -> results DB -> figures.
+# Run with `snakemake --cores 2` (paper study) or override keys with
+# `snakemake --cores 2 --configfile configs/quick.yaml` (merged over the paper defaults).
+import os
+import re
+import sys
+
+from snakemake.utils import validate
+
+# Absolute so that `snakemake -d OTHER_DIR` still finds the default config and helpers.
+configfile: os.path.join(workflow.basedir, "configs/paper.yaml")
+
+# Reject misspelt keys, wrong types and out-of-range values before any job is scheduled.
+validate(config, "pipeline/schema/config.schema.yaml")
+
+sys.path.insert(0, os.path.join(workflow.basedir, "pipeline"))
+import study_params
+import stage_runner
+
+study_params.check_consistency(config)
+
+REPO = workflow.basedir
+RESULTS = f"results/{config['name']}"
+BIN = os.path.join(REPO, config["bin_dir"])
+CASES = list(config["packings"])
+FREQS = [study_params.frequency_label(f) for f in config["waves"]["frequencies_Hz"]]
+
+wildcard_constraints:
+    case="|".join(re.escape(c) for c in CASES),
+    freq="|".join(re.escape(f) for f in FREQS),
+
+include: "pipeline/rules/packing.smk"
+include: "pipeline/rules/waves.smk"
+include: "pipeline/rules/database.smk"
+include: "pipeline/rules/figures.smk"
+
+rule all:
+    input:
+        f"{RESULTS}/results.sqlite",
+        f"{RESULTS}/figures/wave_speed_vs_frequency.png",

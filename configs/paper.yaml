@@ -1,0 +1,41 @@
+# Full study of Resende et al. (2010), organised packings.
+# Every key is described (meaning, unit, allowed range) in pipeline/schema/config.schema.yaml.
+name: paper
+bin_dir: build/bin
+
+specimen:
+  width_m: 0.09
+  height_m: 0.6
+  radius_m: 0.000665
+  kn_N_per_m: 6.2e+10
+  friction: 0.5
+  # So strong that no bond ever breaks: the wave study is purely elastic.
+  bond_normal_strength_N: 1.0e+30
+  bond_shear_strength_N: 1.0e+30
+  strip_depth_m: 1.0e-3
+
+packings:
+  rectangular:
+    kind: rectangular
+    ks_over_kn: 0.0
+    rho_ball_kg_m3: 3438.0
+  hexa_kn_ks:
+    kind: hexagonal
+    ks_over_kn: 1.0
+    rho_ball_kg_m3: 2977.0
+  hexa_kn_2.5ks:
+    kind: hexagonal
+    ks_over_kn: 0.4
+    rho_ball_kg_m3: 2977.0
+
+waves:
+  frequencies_Hz: [5000, 10000, 20000, 40000]
+  amplitude_m_s: 8.8e-3
+  shift_periods: 1.5
+  dt_s: 5.0e-8
+  duration_height_factor: 1.3
+  sections_m: [0.006, 0.18, 0.30, 0.42, 0.45]
+  probes_per_section: 5
+  record_every: 2
+  speed_sections: [1, 3]
+  reference_section: 0

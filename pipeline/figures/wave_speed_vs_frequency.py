@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""Figure: measured P-wave speed against Ricker frequency for each packing.
+
+Reads only the study's results database. Points are the peak-arrival and
+cross-correlation speeds of the waves stage; the dashed horizontal line of
+each packing is the analytic long-wave c_p that the packing reported (the
+injection stage stores it as its absorbing-boundary speed absorb_cp_m_s).
+"""
+import argparse
+import json
+import sqlite3
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display on CI machines
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(db_path):
+    """Return {packing: {"f": [...], "c_p_peak": [...], "c_p_xcorr": [...], "analytic": c}}."""
+    con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
+    data = defaultdict(lambda: defaultdict(list))
+    # A waves case is "<packing>/<frequency label>"; its frequency is in the inject run's params.
+    rows = con.execute("""
+        SELECT w.case_name, i.params_json, m.name, m.value
+        FROM runs w JOIN runs i ON i.stage = 'inject' AND i.case_name = w.case_name
+        JOIN metrics m ON m.run_id = w.run_id AND m.name IN ('c_p_peak', 'c_p_xcorr')
+        WHERE w.stage = 'waves' AND w.status = 'ok'""").fetchall()
+    points = defaultdict(dict)
+    for case_name, inject_params, name, value in rows:
+        packing = case_name.split("/")[0]
+        params = json.loads(inject_params)
+        points[(packing, params["frequency_Hz"])][name] = value
+        data[packing]["analytic"] = params["absorb_cp_m_s"]
+    for (packing, f), metrics in sorted(points.items()):
+        data[packing]["f"].append(f)
+        for name in ("c_p_peak", "c_p_xcorr"):
+            data[packing][name].append(metrics.get(name, float("nan")))
+    if not data:
+        raise SystemExit(f"error: {db_path} holds no successful waves runs")
+    return data
+
+
+def plot(data, out_path):
+    fig, ax = plt.subplots(figsize=(6.4, 4.4), constrained_layout=True)
+    for i, (packing, d) in enumerate(sorted(data.items())):
+        colour = f"C{i}"
+        f_kHz = [f / 1000 for f in d["f"]]
+        ax.plot(f_kHz, d["c_p_peak"], "o-", color=colour, label=f"{packing} (peak)")
+        ax.plot(f_kHz, d["c_p_xcorr"], "s--", color=colour, mfc="none",
+                label=f"{packing} (cross-correlation)")
+        ax.axhline(d["analytic"], color=colour, ls=":", lw=1.2)
+        ax.annotate(f"analytic {d['analytic']:.0f} m/s", (1.0, d["analytic"]),
+                    xycoords=("axes fraction", "data"), ha="right", va="bottom",
+                    fontsize=7, color=colour)
+    ax.set_xscale("log")
+    ax.set_xlabel("Ricker central frequency (kHz)")
+    ax.set_ylabel("P-wave speed $c_p$ (m/s)")
+    ax.set_title("Measured P-wave speed of the organised packings")
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.savefig(out_path, dpi=150)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--db", required=True, help="results/<name>/results.sqlite")
+    parser.add_argument("--out", required=True, help="PNG to write")
+    args = parser.parse_args()
+    plot(load(args.db), args.out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,18 @@
+# Stage 4: gather every run.json of the study into one SQLite database (rebuilt whole each time).
+
+def all_run_files(wildcards=None):
+    runs = expand(f"{RESULTS}/packing/{{case}}/run.json", case=CASES)
+    for stage in ("inject", "waves"):
+        runs += expand(f"{RESULTS}/{stage}/{{case}}/{{freq}}/run.json", case=CASES, freq=FREQS)
+    return runs
+
+rule database:
+    input:
+        tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
+        runs=all_run_files(),
+    output:
+        f"{RESULTS}/results.sqlite",
+    log:
+        f"{RESULTS}/results.sqlite.log",
+    shell:
+        '"{sys.executable}" {input.tool} ingest --db {output} {input.runs} 2> {log}'

@@ -1,0 +1,12 @@
+# Stage 5: one plotting script per figure, each reading only the results database.
+
+rule figure_wave_speed_vs_frequency:
+    input:
+        script=os.path.join(REPO, "pipeline/figures/wave_speed_vs_frequency.py"),
+        db=f"{RESULTS}/results.sqlite",
+    output:
+        f"{RESULTS}/figures/wave_speed_vs_frequency.png",
+    log:
+        f"{RESULTS}/figures/wave_speed_vs_frequency.log",
+    shell:
+        '"{sys.executable}" {input.script} --db {input.db} --out {output} 2> {log}'
