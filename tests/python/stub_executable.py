@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Stand-in for the three C++ executables, for testing the pipeline's plumbing fast.
+
+Installed under the names packing, dynamic-inject and extract-waves; it
+behaves by the name it is called as. It honours the same command-line and
+output contract (required params fields, a top-level "metrics" list in every
+JSON result) but does no mechanics: its numbers are simple closed forms.
+"""
+import json
+import math
+import os
+import sys
+
+REQUIRED = {
+    "packing": ["kind", "width_m", "height_m", "radius_m", "kn_N_per_m", "ks_N_per_m",
+                "rho_ball_kg_m3", "friction", "bond_normal_strength_N",
+                "bond_shear_strength_N", "strip_depth_m"],
+    "dynamic-inject": ["frequency_Hz", "amplitude_m_s", "shift_periods", "dt_s", "duration_s",
+                       "sections_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
+                       "record_every"],
+    "extract-waves": ["speed_sections", "reference_section"],
+}
+
+
+def options(argv):
+    pairs = dict(zip(argv[::2], argv[1::2]))
+    return {key.lstrip("-"): value for key, value in pairs.items()}
+
+
+def write_json(path, obj):
+    with open(path + ".tmp", "w") as handle:
+        json.dump(obj, handle)
+    os.replace(path + ".tmp", path)
+
+
+def main():
+    name = os.path.basename(sys.argv[0])
+    opts = options(sys.argv[1:])
+    with open(opts["params"]) as handle:
+        params = json.load(handle)
+    for field in REQUIRED[name]:
+        if field not in params:
+            sys.exit(f"error: params field '{field}' is missing")
+    print(f"{name}: stub run", file=sys.stderr)
+
+    if name == "packing":
+        p = params
+        if p["kind"] == "rectangular":
+            c_p = math.sqrt(4 * p["kn_N_per_m"] / (math.pi * p["rho_ball_kg_m3"]))
+        else:
+            c_p = math.sqrt((9 * p["kn_N_per_m"] + 3 * p["ks_N_per_m"])
+                            / (2 * math.pi * p["rho_ball_kg_m3"]))
+        n = int(p["width_m"] * p["height_m"] / (2 * p["radius_m"]) ** 2)
+        with open(opts["out"], "w") as handle:
+            json.dump(p, handle)
+        write_json(opts["report"], {
+            "n_particles": n, "n_contacts": 2 * n, "porosity": 0.2,
+            "rho_continuum_kg_m3": 2700.0, "c_p_analytic_m_s": c_p,
+            "mean_radius_m": p["radius_m"],
+            "metrics": [{"name": "n_particles", "value": n, "unit": "1"},
+                        {"name": "c_p_analytic", "value": c_p, "unit": "m/s"}]})
+    elif name == "dynamic-inject":
+        with open(opts["state"]) as handle:
+            json.load(handle)
+        with open(opts["traces"], "w") as handle:
+            json.dump(params, handle)
+        steps = params["duration_s"] / params["dt_s"]
+        write_json(opts["summary"], {"metrics": [
+            {"name": "steps", "value": steps, "unit": "1"},
+            {"name": "wall_time", "value": 0.01, "unit": "s"}]})
+    else:
+        with open(opts["traces"]) as handle:
+            inject = json.load(handle)
+        # Slight dispersion so the figure has a visible trend.
+        c_p = inject["absorb_cp_m_s"] * (1 - 0.01 * inject["frequency_Hz"] / 40000)
+        sections = inject["sections_m"]
+        write_json(opts["out"], {
+            "sections_m": sections,
+            "arrival_peak_s": [s / c_p for s in sections],
+            "arrival_xcorr_s": [s / c_p for s in sections],
+            "peak_amplitude_m_s": [inject["amplitude_m_s"]] * len(sections),
+            "amplitude_ratio": [1.0] * len(sections),
+            "speed_peak_m_s": c_p, "speed_xcorr_m_s": c_p,
+            "metrics": [{"name": "c_p_peak", "value": c_p, "unit": "m/s"},
+                        {"name": "c_p_xcorr", "value": c_p * 1.001, "unit": "m/s"},
+                        {"name": "amplitude_loss_1_5", "value": 0.01, "unit": "1"}]})
+
+
+if __name__ == "__main__":
+    main()

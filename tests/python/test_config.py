@@ -1,0 +1,126 @@
+"""Config validation: bad keys, types and ranges are rejected with the key named."""
+import copy
+
+import pytest
+import yaml
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+import study_params
+from conftest import REPO, run_snakemake
+
+SCHEMA = str(REPO / "pipeline" / "schema" / "config.schema.yaml")
+
+
+def paper_config():
+    return yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
+
+
+def rejection_message(config):
+    with pytest.raises(WorkflowError) as caught:
+        validate(config, SCHEMA)
+    # WorkflowError keeps the jsonschema error, whose text names the path and key.
+    return str(caught.value) + "".join(str(arg) for arg in caught.value.args)
+
+
+def test_paper_and_quick_configs_are_valid():
+    validate(paper_config(), SCHEMA)
+    quick = paper_config()
+    quick.update(yaml.safe_load((REPO / "configs" / "quick.yaml").read_text()))
+    validate(quick, SCHEMA)
+
+
+def test_schema_documents_every_key():
+    schema = yaml.safe_load(open(SCHEMA))
+
+    def walk(node, path):
+        for key, sub in node.get("properties", {}).items():
+            where = f"{path}.{key}".lstrip(".")
+            assert "description" in sub, f"{where} has no description"
+            assert "default" in sub, f"{where} has no default"
+            if sub.get("type") in ("number", "integer"):
+                assert "unit" in sub, f"{where} has no unit"
+                assert {"minimum", "exclusiveMinimum"} & set(sub), f"{where} has no lower bound"
+                assert "maximum" in sub, f"{where} has no upper bound"
+            if sub.get("type") == "object":
+                assert sub.get("additionalProperties") is False, f"{where} accepts any key"
+            walk(sub, where)
+        for sub in node.get("patternProperties", {}).values():
+            walk(sub, path + ".<case>")
+    walk(schema, "")
+
+
+def test_defaults_fill_missing_keys():
+    config = {"name": "paper"}
+    validate(config, SCHEMA)
+    assert config["waves"]["dt_s"] == 5e-8
+    assert config["specimen"]["kn_N_per_m"] == 6.2e10
+    assert set(config["packings"]) == {"rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"}
+
+
+def test_misspelt_key_is_rejected():
+    config = paper_config()
+    config["specimen"]["widht_m"] = config["specimen"].pop("width_m")
+    assert "widht_m" in rejection_message(config)
+
+
+def test_misspelt_packing_key_is_rejected():
+    config = paper_config()
+    config["packings"]["hexa_kn_ks"]["rho_kg_m3"] = 2977.0
+    assert "rho_kg_m3" in rejection_message(config)
+
+
+def test_wrong_type_is_rejected():
+    config = paper_config()
+    config["waves"]["record_every"] = "two"
+    message = rejection_message(config)
+    assert "record_every" in message and "integer" in message
+
+
+def test_out_of_range_value_is_rejected():
+    config = paper_config()
+    config["waves"]["dt_s"] = 1.0
+    message = rejection_message(config)
+    assert "dt_s" in message and "maximum" in message
+
+
+def test_unknown_packing_kind_is_rejected():
+    config = paper_config()
+    config["packings"]["rectangular"]["kind"] = "square"
+    assert "kind" in rejection_message(config)
+
+
+def test_cross_key_checks_name_the_key():
+    config = paper_config()
+    config["waves"]["speed_sections"] = [1, 7]
+    with pytest.raises(ValueError, match="speed_sections"):
+        study_params.check_consistency(config)
+    config = paper_config()
+    config["waves"]["sections_m"] = [0.006, 0.18, 0.30, 0.42, 0.7]
+    with pytest.raises(ValueError, match="sections_m"):
+        study_params.check_consistency(config)
+
+
+@pytest.mark.parametrize("override, key", [
+    ({"waves": {"frequencys_Hz": [1000]}}, "frequencys_Hz"),
+    ({"specimen": {"radius_m": "big"}}, "radius_m"),
+    ({"waves": {"probes_per_section": 0}}, "probes_per_section"),
+])
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path, write_yaml, stub_bin, override,
+                                                     key):
+    bad = write_yaml("bad.yaml", {"bin_dir": str(stub_bin), **override})
+    result = run_snakemake(tmp_path, "-n", "--cores", "1", "--configfile", bad, check=False)
+    assert result.returncode != 0
+    output = result.stdout + result.stderr
+    assert "Error validating config file" in output and key in output
+    assert not (tmp_path / "results").exists()
+
+
+def test_user_override_merges_over_paper_defaults():
+    config = paper_config()
+    override = {"waves": {"frequencies_Hz": [15000]}}
+    from snakemake.utils import update_config
+    update_config(config, override)
+    validate(config, SCHEMA)
+    assert config["waves"]["frequencies_Hz"] == [15000]
+    assert config["waves"]["dt_s"] == 5e-8

@@ -1,0 +1,82 @@
+"""The Snakemake pipeline end to end: with stand-in executables, then with the real build."""
+import json
+import re
+import sqlite3
+
+import pytest
+
+from conftest import NOTHING_TO_DO, REPO, run_snakemake
+from stage_runner import param_hash
+
+QUICK = REPO / "configs" / "quick.yaml"
+REAL_BIN = REPO / "build" / "bin"
+
+
+def planned_jobs(dry_run_output):
+    """{rule: count} from the 'Job stats' table of a dry run."""
+    table = dry_run_output.split("Job stats:", 1)[-1]
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)\s+\d+\s+\d+$", table, re.M)
+            if m[1] != "total"}
+
+
+def check_study(workdir, n_cases=3, n_freqs=2):
+    results = workdir / "results" / "quick"
+    con = sqlite3.connect(results / "results.sqlite")
+    stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
+    assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs}
+    assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
+    speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
+    assert speeds == n_cases * n_freqs
+    figure = results / "figures" / "wave_speed_vs_frequency.png"
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+    run_dir = results / "inject" / "hexa_kn_2.5ks" / "10kHz"
+    run = json.loads((run_dir / "run.json").read_text())
+    assert run["params"] == json.loads((run_dir / "params.json").read_text())
+    assert run["param_hash"] == param_hash(run["params"])
+    assert {"stage", "case", "git_rev", "wall_time_s", "status", "metrics"} <= set(run)
+    assert (run_dir / "log").exists()
+    return con
+
+
+def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin)})
+    run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, stub)
+    check_study(tmp_path)
+
+    again = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK, stub)
+    assert NOTHING_TO_DO in again.stdout + again.stderr
+
+    # Changing an extraction setting must re-run only extraction and what depends on it.
+    changed = write_yaml("changed.yaml", {"waves": {"speed_sections": [1, 2]}})
+    plan = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK, stub, changed)
+    assert planned_jobs(plan.stdout) == {"all": 1, "database": 1, "extract": 6,
+                                         "figure_wave_speed_vs_frequency": 1}
+
+    # A specimen change re-runs everything downstream of the packings.
+    taller = write_yaml("taller.yaml", {"specimen": {"height_m": 0.25}})
+    plan = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK, stub, taller)
+    assert planned_jobs(plan.stdout)["packing"] == 3
+
+
+def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, write_yaml):
+    (stub_bin / "packing").write_text("#!/bin/sh\necho 'error: params field kind' >&2\nexit 2\n")
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin)})
+    result = run_snakemake(tmp_path, "--cores", "1", "--configfile", QUICK, stub, check=False)
+    assert result.returncode != 0
+    logs = list((tmp_path / "results" / "quick" / "packing").glob("*/log"))
+    assert logs and all("error: params field kind" in log.read_text() for log in logs)
+    assert not list((tmp_path / "results").rglob("report.json"))
+    assert not list((tmp_path / "results").rglob("run.json"))
+
+
+@pytest.mark.skipif(not (REAL_BIN / "packing").exists(),
+                    reason="build/bin/packing is absent: build the C++ executables first "
+                           "(pipeline/bootstrap.sh)")
+def test_quick_pipeline_with_real_executables(tmp_path):
+    run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, timeout=900)
+    con = check_study(tmp_path)
+    for (value,) in con.execute("SELECT value FROM metrics WHERE name LIKE 'c_p_%'"):
+        assert 1000.0 < value < 10000.0, "implausible P-wave speed"
+    again = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
+    assert NOTHING_TO_DO in again.stdout + again.stderr
