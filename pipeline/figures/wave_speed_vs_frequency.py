@@ -51,10 +51,15 @@ def plot(data, out_path):
         ax.plot(f_kHz, d["c_p_xcorr"], "s--", color=colour, mfc="none",
                 label=f"{packing} (cross-correlation)")
         ax.axhline(d["analytic"], color=colour, ls=":", lw=1.2)
-        ax.annotate(f"analytic {d['analytic']:.0f} m/s", (1.0, d["analytic"]),
+        ax.annotate(f"analytic {d['analytic']:.0f} m/s", (0.99, d["analytic"]),
                     xycoords=("axes fraction", "data"), ha="right", va="bottom",
                     fontsize=7, color=colour)
+    # Log axis because the study's frequencies double from one run to the next;
+    # ticks at the measured frequencies, in plain numbers.
     ax.set_xscale("log")
+    frequencies_kHz = sorted({f / 1000 for d in data.values() for f in d["f"]})
+    ax.set_xticks(frequencies_kHz, [f"{f:g}" for f in frequencies_kHz])
+    ax.minorticks_off()
     ax.set_xlabel("Ricker central frequency (kHz)")
     ax.set_ylabel("P-wave speed $c_p$ (m/s)")
     ax.set_title("Measured P-wave speed of the organised packings")
