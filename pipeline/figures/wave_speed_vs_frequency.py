@@ -2,9 +2,10 @@
 """Figure: measured P-wave speed against Ricker frequency for each packing.
 
 Reads only the study's results database. Points are the peak-arrival and
-cross-correlation speeds of the waves stage; the dashed horizontal line of
+cross-correlation speeds of the waves stage; the dotted horizontal line of
 each packing is the analytic long-wave c_p that the packing reported (the
 injection stage stores it as its absorbing-boundary speed absorb_cp_m_s).
+A lower panel shows each measured speed relative to its analytic value.
 """
 import argparse
 import json
@@ -43,28 +44,37 @@ def load(db_path):
 
 
 def plot(data, out_path):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4), constrained_layout=True)
+    """Top: speeds with the analytic lines. Bottom: deviation from analytic, which the
+    top panel's 4800-6300 m/s range makes invisible."""
+    fig, (ax, dev) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True,
+                                  gridspec_kw={"height_ratios": [3, 2]}, constrained_layout=True)
     for i, (packing, d) in enumerate(sorted(data.items())):
         colour = f"C{i}"
         f_kHz = [f / 1000 for f in d["f"]]
-        ax.plot(f_kHz, d["c_p_peak"], "o-", color=colour, label=f"{packing} (peak)")
-        ax.plot(f_kHz, d["c_p_xcorr"], "s--", color=colour, mfc="none",
-                label=f"{packing} (cross-correlation)")
+        for name, style, label in (("c_p_peak", "o-", "peak"),
+                                   ("c_p_xcorr", "s--", "cross-correlation")):
+            ax.plot(f_kHz, d[name], style, color=colour, mfc="none" if "s" in style else colour,
+                    label=f"{packing} ({label})")
+            dev.plot(f_kHz, [100 * (c / d["analytic"] - 1) for c in d[name]], style,
+                     color=colour, mfc="none" if "s" in style else colour)
         ax.axhline(d["analytic"], color=colour, ls=":", lw=1.2)
-        ax.annotate(f"analytic {d['analytic']:.0f} m/s", (0.99, d["analytic"]),
-                    xycoords=("axes fraction", "data"), ha="right", va="bottom",
+        ax.annotate(f"analytic {d['analytic']:.0f} m/s", (0.5, d["analytic"]),
+                    xycoords=("axes fraction", "data"), ha="center", va="bottom",
                     fontsize=7, color=colour)
     # Log axis because the study's frequencies double from one run to the next;
     # ticks at the measured frequencies, in plain numbers.
-    ax.set_xscale("log")
+    dev.set_xscale("log")
     frequencies_kHz = sorted({f / 1000 for d in data.values() for f in d["f"]})
-    ax.set_xticks(frequencies_kHz, [f"{f:g}" for f in frequencies_kHz])
-    ax.minorticks_off()
-    ax.set_xlabel("Ricker central frequency (kHz)")
+    dev.set_xticks(frequencies_kHz, [f"{f:g}" for f in frequencies_kHz])
+    dev.minorticks_off()
+    dev.axhline(0.0, color="0.4", lw=0.8)
+    dev.set_xlabel("Ricker central frequency (kHz)")
+    dev.set_ylabel("measured / analytic − 1 (%)")
     ax.set_ylabel("P-wave speed $c_p$ (m/s)")
     ax.set_title("Measured P-wave speed of the organised packings")
-    ax.legend(fontsize=7, loc="best")
-    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    for axis in (ax, dev):
+        axis.grid(True, alpha=0.3)
     fig.savefig(out_path, dpi=150)
 
 
