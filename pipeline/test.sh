@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 pipeline/bootstrap.sh
 ctest --test-dir build --output-on-failure
 # Debian's interpreter on purpose: the pipeline uses only Debian's Python packages.
-/usr/bin/python3 -m pytest -q tests/python
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python

@@ -15,4 +15,4 @@ rule database:
     log:
         f"{RESULTS}/results.sqlite.log",
     shell:
-        '"{sys.executable}" {input.tool} ingest --db {output} {input.runs} 2> {log}'
+        '{input.tool} ingest --db {output} {input.runs} 2> {log}'

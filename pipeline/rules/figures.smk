@@ -1,4 +1,5 @@
 # Stage 5: one plotting script per figure, each reading only the results database.
+# The scripts are run directly: their shebang is Debian's /usr/bin/python3.
 
 rule figure_wave_speed_vs_frequency:
     input:
@@ -9,4 +10,4 @@ rule figure_wave_speed_vs_frequency:
     log:
         f"{RESULTS}/figures/wave_speed_vs_frequency.log",
     shell:
-        '"{sys.executable}" {input.script} --db {input.db} --out {output} 2> {log}'
+        '{input.script} --db {input.db} --out {output} 2> {log}'
