@@ -1,0 +1,70 @@
+// extract-waves: arrival times, peak amplitudes and wave speed from traces.
+#include "app_main.hpp"
+#include "bpm/signal.hpp"
+
+namespace {
+
+bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
+  bpm::reject_unknown_keys(j, {"speed_sections", "reference_section"}, "extract-waves");
+  const std::size_t n = bpm::section_count(t);
+  const auto nmax = static_cast<long long>(n) - 1;
+  const auto ref = static_cast<std::size_t>(bpm::require_integer(j, "reference_section", 0, nmax));
+  if (!j.contains("speed_sections") || !j["speed_sections"].is_array() ||
+      j["speed_sections"].size() != 2)
+    throw bpm::InputError("parameter 'speed_sections' must be a list of two section indices");
+  const bpm::json pair{{"a", j["speed_sections"][0]}, {"b", j["speed_sections"][1]}};
+  const auto a = static_cast<std::size_t>(bpm::require_integer(pair, "a", 0, nmax));
+  const auto b = static_cast<std::size_t>(bpm::require_integer(pair, "b", 0, nmax));
+  if (a == b) throw bpm::InputError("parameter 'speed_sections' needs two different sections");
+
+  std::vector<double> heights, t_peak, t_xcorr, amp, ratio;
+  const auto reference = bpm::section_average(t, ref, "vy");
+  const auto ref_peak = bpm::find_peak(reference, t.t0, t.dt);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto v = bpm::section_average(t, k, "vy");
+    const auto pk = bpm::find_peak(v, t.t0, t.dt);
+    heights.push_back(bpm::section_height(t, k));
+    t_peak.push_back(pk.time);
+    // arrival by cross-correlation, anchored at the reference section's peak
+    t_xcorr.push_back(ref_peak.time + bpm::xcorr_lag(reference, v, t.dt));
+    amp.push_back(pk.amplitude);
+    ratio.push_back(pk.amplitude / ref_peak.amplitude);
+  }
+  auto speed = [&](const std::vector<double>& arr, std::size_t p, std::size_t q) {
+    return (heights[q] - heights[p]) / (arr[q] - arr[p]);
+  };
+  std::vector<double> segment;
+  for (std::size_t k = 0; k + 1 < n; ++k) segment.push_back(speed(t_xcorr, k, k + 1));
+  const double c_peak = speed(t_peak, a, b), c_xcorr = speed(t_xcorr, a, b);
+  const double loss = 1.0 - ratio.back();
+  return {{"sections_m", heights},
+          {"arrival_peak_s", t_peak},
+          {"arrival_xcorr_s", t_xcorr},
+          {"peak_amplitude_m_s", amp},
+          {"amplitude_ratio", ratio},
+          {"segment_speeds_m_s", segment},
+          {"speed_peak_m_s", c_peak},
+          {"speed_xcorr_m_s", c_xcorr},
+          {"frequency_Hz", t.meta.value("frequency_Hz", 0.0)},
+          {"mean_radius_m", t.meta.value("mean_radius_m", 0.0)},
+          {"metrics",
+           {{{"name", "c_p_peak"}, {"value", c_peak}, {"unit", "m/s"}},
+            {{"name", "c_p_xcorr"}, {"value", c_xcorr}, {"unit", "m/s"}},
+            {{"name", "amplitude_loss_1_5"}, {"value", loss}, {"unit", "1"}}}}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Extract arrival times, peak amplitudes and wave speed from wave traces.",
+               "extract-waves"};
+  std::string params, traces, out;
+  app.add_option("--params", params, "analysis parameters (JSON)")->required();
+  app.add_option("--traces", traces, "trace file (BPMTRACE)")->required();
+  app.add_option("--out", out, "result to write (JSON)")->required();
+  return bpm::app_main(app, argc, argv, [&] {
+    const auto j = bpm::read_json_file(params);
+    const auto t = bpm::load_traces(traces);
+    bpm::write_json_atomically(out, analyse(t, j));
+  });
+}

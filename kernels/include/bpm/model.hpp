@@ -1,0 +1,56 @@
+// A model: the particles, their persistent contacts, named groups, the
+// contact laws and how new contacts choose a law. This is what a state file
+// holds, and what every executable reads or writes.
+#pragma once
+#include <vector>
+
+#include "bpm/laws.hpp"
+#include "bpm/state.hpp"
+
+namespace bpm {
+
+// A new contact between a ball of group `a` and a ball of group `b` (either
+// order) uses law `law`. Contacts matching no rule use law 0, the rock.
+struct PairRule {
+  GroupMask a = 0, b = 0;
+  std::uint8_t law = 0;
+};
+
+struct Model {
+  Particles particles;
+  Contacts contacts;
+  GroupNames groups;
+  std::vector<ContactLaw> laws;  // laws[0] is the rock
+  std::vector<PairRule> pair_rules;
+  json meta = json::object();    // how the model was built (kind, box, densities)
+
+  std::uint8_t law_for_pair(std::uint32_t i, std::uint32_t j) const;
+  std::vector<std::uint32_t> members(const std::string& group) const;
+  double total_mass() const;
+  double mean_radius() const;
+};
+
+// Bounding box of the disks themselves (centre +- radius), m.
+struct Box {
+  double xmin, xmax, ymin, ymax;
+  double width() const { return xmax - xmin; }
+  double height() const { return ymax - ymin; }
+};
+Box bounding_box(const Particles& p);
+
+// Critical central-difference timestep, the PFC estimate
+//   dt_crit = min_i min( sqrt(m_i / sum_c (kn+ks)),  sqrt(I_i / sum_c ks r_i^2) )
+// over the contacts that carry force, using each law's largest stiffness.
+// Uses the integrator's masses (so halved boundary densities count).
+double critical_timestep(const Model& m);
+
+// Kinetic energy (J) with the stored half-step velocities, and the energy
+// stored in the contact springs (J): 1/2 Fn^2/kn + 1/2 Fs^2/ks.
+double kinetic_energy(const Particles& p);
+double spring_energy(const Model& m);
+
+// Density scaling for static runs (PFC2D): every ball gets the mass and
+// inertia that make `dt` its critical timestep, m_i = dt^2 * sum_c (kn+ks).
+void scale_densities(Model& m, double dt);
+
+}  // namespace bpm

@@ -1,0 +1,35 @@
+// Reading parameters from JSON with a clear, one-line error for bad input.
+// Every message names the field, the value and the allowed range.
+#pragma once
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace bpm {
+
+using json = nlohmann::json;
+
+// Bad user input: the executables print what() on one line and exit 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Required number in [lo, hi]; the message names `key`.
+double require_number(const json& j, const std::string& key, double lo = -kInf,
+                      double hi = kInf);
+// Required number in the open-left interval (lo, hi].
+double require_positive(const json& j, const std::string& key, double hi = kInf);
+long long require_integer(const json& j, const std::string& key, long long lo,
+                          long long hi);
+std::string require_string(const json& j, const std::string& key);
+std::vector<double> require_number_list(const json& j, const std::string& key,
+                                        double lo, double hi);
+// Refuses keys that are not in `known`, so a misspelt key is not ignored.
+void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
+                         const std::string& where);
+json read_json_file(const std::string& path);
+
+}  // namespace bpm

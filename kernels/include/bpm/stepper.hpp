@@ -1,0 +1,102 @@
+// The explicit time integrator: central differences as in PFC2D, for
+// translation and rotation, with optional local damping.
+//
+// One step, in order:
+//   1. neighbours  - refresh the persistent contact list when balls moved
+//                    more than half the skin since the last search;
+//   2. forces      - contact forces from the laws, summed per ball;
+//   3. boundaries  - loads, dashpots, prescribed and fixed velocities;
+//   4. integrate   - v(t+dt/2) = v(t-dt/2) + F dt / m,  x(t+dt) = x(t) + v dt.
+// Steps 2 and 4 are fused for interior balls and swept in bands of
+// particles, so the data of a band stays in cache between them; this gives
+// the same result as doing them one after the other (see stepper.cpp).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "bpm/boundary.hpp"
+#include "bpm/model.hpp"
+
+namespace bpm {
+
+struct StepSettings {
+  double dt;                        // s
+  double local_damping = 0.0;       // PFC alpha, 0 for dynamic runs
+  double skin = 0.0;                // m, neighbour-search margin (0: 0.1 r_min)
+  double max_kinetic_energy = kInf; // J, a run above it is stopped as runaway
+  int check_every = 500;            // steps between NaN / energy checks
+  bool refuse_unstable_dt = true;   // dynamic runs: refuse dt > dt_crit
+};
+
+// Thrown when a run must stop: unstable dt, NaN, runaway energy.
+struct SimulationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Stepper {
+ public:
+  Stepper(Model& model, StepSettings settings, BoundarySet boundaries);
+
+  void step();
+  void run(long n_steps) { for (long k = 0; k < n_steps; ++k) step(); }
+
+  double time() const { return time_; }       // s, t of the positions
+  long steps() const { return steps_; }
+  double dt() const { return s_.dt; }
+  // Mean |unbalanced force| over mean |contact force| of the last step:
+  // the static equilibrium measure (PFC's "mean force ratio").
+  double mean_force_ratio() const;
+  // Static runs ask for it before stepping: stores every ball's unbalanced
+  // force and sums contact forces, which dynamic runs skip to save bytes.
+  void measure_forces(bool on) { measure_ = on; }
+  void set_damping(double alpha) { s_.local_damping = alpha; }
+  void set_dt(double dt) { s_.dt = dt; }
+  Model& model() { return m_; }
+  const BoundarySet& boundaries() const { return b_; }
+  // Re-derives the layout after the contact list was changed from outside.
+  void contacts_changed();
+
+ private:
+  void update_neighbours();
+  void compute_forces_and_advance_interior();
+  void apply_boundaries_and_advance();
+  void check_health();
+  void layout();  // chunks, seams and rings after a contact update
+
+  Model& m_;
+  StepSettings s_;
+  BoundarySet b_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  // neighbour bookkeeping
+  std::vector<double> x_ref_, y_ref_;
+  double skin_ = 0.0;
+  // Contacts are sorted by i; contact_begin_[p] is the first with i >= p.
+  std::vector<std::uint32_t> contact_begin_;
+  // Particles are cut into chunks (a count fixed by N, not by threads).
+  // Contacts whose j lies beyond their chunk ("seams") are computed first
+  // into seam_force_; each chunk adds them through its seam entries.
+  struct SeamEntry {
+    std::uint32_t particle, seam;  // ball, index into seams_
+    double sign;                   // +1 for i, -1 for j
+  };
+  std::vector<std::uint32_t> chunk_begin_;
+  std::vector<std::uint32_t> seams_;
+  std::vector<double> seam_force_;                     // fx, fy, mi, mj per seam
+  std::vector<std::vector<SeamEntry>> seam_entries_;   // per chunk, by particle
+  // Per chunk, a ring of force accumulators indexed by particle & ring_mask_:
+  // it only needs to span a band plus the largest j - i of a contact.
+  std::uint32_t ring_mask_ = 0;
+  std::vector<std::vector<double>> rings_;             // fx, fy, m per slot
+  // Per chunk, the forces of one band's contacts (fx, fy, mi, mj blocks),
+  // and per band whether all its contacts use law 0, a linear law.
+  std::vector<std::vector<double>> band_force_;
+  std::vector<std::uint8_t> band_linear_;
+  std::vector<std::uint32_t> chunk_first_band_;
+  // statistics of the last step, for static runs (sums per chunk)
+  bool measure_ = false;
+  std::vector<double> chunk_contact_force_;
+  std::vector<std::uint32_t> chunk_contact_count_;
+};
+
+}  // namespace bpm

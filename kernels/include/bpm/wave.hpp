@@ -1,0 +1,49 @@
+// Wave tests: a Ricker velocity pulse injected at the bottom strip, an
+// absorbing top strip, laterally held sides, and probe balls recorded at
+// horizontal sections (Resende et al. 2010, Sect. 2.10-2.13).
+#pragma once
+#include <vector>
+
+#include "bpm/io.hpp"
+#include "bpm/stepper.hpp"
+
+namespace bpm {
+
+// Standard Ricker wavelet (NOTES Sect. 4; the paper's Eq. 14 has a typo):
+//   v(t) = A (1 - 2 pi^2 f^2 (t-t0)^2) exp(-pi^2 f^2 (t-t0)^2)
+// the second derivative of a Gaussian; zero mean, spectrum peaking at f.
+struct Ricker {
+  double frequency;  // Hz
+  double amplitude;  // same unit as v
+  double shift;      // s, t0
+  double operator()(double t) const;
+};
+
+struct WaveTestParams {
+  double frequency, amplitude, shift_periods;  // Hz, m/s, 1
+  double dt, duration;                         // s
+  std::vector<double> sections;                // m above the specimen bottom
+  int probes_per_section;
+  double absorb_cp, absorb_cs;                 // m/s, speeds for the top dashpots
+  int record_every;                            // steps between samples
+  static WaveTestParams from_json(const json& j);
+};
+
+// Probe balls: for each section, `per_section` balls nearest to points
+// spread evenly across the width, at mid-width of equal slices.
+struct Probes {
+  std::vector<double> heights;                    // m above the bottom
+  std::vector<std::vector<std::uint32_t>> balls;  // [section][probe]
+};
+Probes choose_probes(const Model& m, const std::vector<double>& heights, int per_section);
+
+// Bottom strip: prescribed Ricker vy, held in x and rotation. Top: absorbing.
+// Sides: held in x.
+std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTestParams& w);
+
+// Runs the test and returns traces: vy and vx of every probe ball, channels
+// "s<k>p<m>_vy" / "s<k>p<m>_vx", and the injected velocity "input_vy".
+// Sample n is at t = (n*record_every + 1/2) dt: velocities live at half steps.
+Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress);
+
+}  // namespace bpm

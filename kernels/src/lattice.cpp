@@ -1,0 +1,126 @@
+#include "bpm/lattice.hpp"
+
+#include <cmath>
+
+#include "bpm/neighbours.hpp"
+
+namespace bpm {
+
+LatticeParams LatticeParams::from_json(const json& j) {
+  reject_unknown_keys(j, {"kind", "width_m", "height_m", "radius_m", "kn_N_per_m", "ks_N_per_m",
+                          "rho_ball_kg_m3", "friction", "bond_normal_strength_N",
+                          "bond_shear_strength_N", "strip_depth_m"},
+                      "packing");
+  LatticeParams p;
+  p.kind = require_string(j, "kind");
+  if (p.kind != "rectangular" && p.kind != "hexagonal")
+    throw InputError("parameter 'kind' = \"" + p.kind +
+                     "\" is not one of rectangular, hexagonal");
+  p.radius = require_positive(j, "radius_m", 1.0);
+  p.width = require_number(j, "width_m", 2.0 * p.radius, 100.0);
+  p.height = require_number(j, "height_m", 2.0 * p.radius, 100.0);
+  p.kn = require_positive(j, "kn_N_per_m", 1e15);
+  p.ks = require_number(j, "ks_N_per_m", 0.0, 1e15);
+  p.rho_ball = require_positive(j, "rho_ball_kg_m3", 1e5);
+  p.friction = require_number(j, "friction", 0.0, 10.0);
+  p.bond_normal_strength = require_number(j, "bond_normal_strength_N", 0.0);
+  p.bond_shear_strength = require_number(j, "bond_shear_strength_N", 0.0);
+  p.strip_depth = require_positive(j, "strip_depth_m", 1.0);
+  return p;
+}
+
+Model build_lattice(const LatticeParams& lp) {
+  Model m;
+  m.laws.push_back(LinearBondedLaw{{lp.kn, lp.ks, lp.friction, lp.bond_normal_strength,
+                                    lp.bond_shear_strength}});
+  auto& p = m.particles;
+  const double r = lp.radius;
+  const bool hex = lp.kind == "hexagonal";
+  const double row = hex ? std::sqrt(3.0) * r : 2.0 * r;  // m between row centres
+  const int rows = static_cast<int>(std::floor((lp.height - 2.0 * r) / row + 1e-9)) + 1;
+  for (int k = 0; k < rows; ++k) {
+    const double x0 = (hex && k % 2 == 1) ? 2.0 * r : r;
+    const int cols = static_cast<int>(std::floor((lp.width - x0 - r) / (2.0 * r) + 1e-9)) + 1;
+    for (int i = 0; i < cols; ++i) p.add(x0 + 2.0 * r * i, r + row * k, r, lp.rho_ball);
+  }
+  // Every pair touching (to round-off) is bonded.
+  for (const auto& [i, j] : find_pairs(p, 1e-6 * r)) m.contacts.push(i, j, 0.0, 1, 0);
+  assign_strips(m, lp.strip_depth);
+  spatial_sort(m);
+  m.meta = {{"kind", lp.kind},
+            {"width_m", lp.width},
+            {"height_m", lp.height},
+            {"radius_m", r},
+            {"rho_ball_kg_m3", lp.rho_ball},
+            {"strip_depth_m", lp.strip_depth},
+            // disk area fraction of the infinite lattice: pi/4 or pi/(2 sqrt 3)
+            {"rho_continuum_kg_m3",
+             lp.rho_ball * (hex ? kPi / (2.0 * std::sqrt(3.0)) : kPi / 4.0)},
+            {"c_p_analytic_m_s", lattice_cp(lp.kind, lp.kn, lp.ks, lp.rho_ball)},
+            {"c_s_analytic_m_s", lattice_cs(lp.kind, lp.kn, lp.ks, lp.rho_ball)}};
+  return m;
+}
+
+void assign_strips(Model& m, double depth) {
+  auto& p = m.particles;
+  const Box b = bounding_box(p);
+  const GroupMask bottom = m.groups.add("bottom"), top = m.groups.add("top");
+  const GroupMask left = m.groups.add("left"), right = m.groups.add("right");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    if (p.y[i] - r - b.ymin < depth) p.groups[i] |= bottom;
+    if (b.ymax - (p.y[i] + r) < depth) p.groups[i] |= top;
+    if (p.x[i] - r - b.xmin < depth) p.groups[i] |= left;
+    if (b.xmax - (p.x[i] + r) < depth) p.groups[i] |= right;
+  }
+}
+
+double lattice_cp(const std::string& kind, double kn, double ks, double rho) {
+  return kind == "rectangular" ? std::sqrt(4.0 * kn / (kPi * rho))
+                               : std::sqrt((9.0 * kn + 3.0 * ks) / (2.0 * kPi * rho));
+}
+
+double lattice_cs(const std::string& kind, double kn, double ks, double rho) {
+  return kind == "rectangular" ? std::sqrt(4.0 * ks / (kPi * rho))
+                               : std::sqrt(3.0 * (kn + ks) / (2.0 * kPi * rho));
+}
+
+json packing_report(const Model& m) {
+  const auto& p = m.particles;
+  const Box b = bounding_box(p);
+  double disk_area = 0.0;
+  for (double r : p.radius) disk_area += kPi * r * r;
+  const double box_area = b.width() * b.height();
+  const double porosity = 1.0 - disk_area / box_area;
+  // lattices carry the continuum density of the infinite packing in meta
+  const double rho_c = m.meta.contains("rho_continuum_kg_m3")
+                           ? m.meta["rho_continuum_kg_m3"].get<double>()
+                           : m.total_mass() / (box_area * kThickness);
+  std::size_t bonds = 0;
+  for (auto bd : m.contacts.bonded) bonds += bd;
+  json strips = json::object();
+  for (const auto& g : m.groups.names) strips[g] = m.members(g).size();
+  json r = m.meta;
+  r["n_particles"] = p.size();
+  r["n_contacts"] = m.contacts.size();
+  r["n_bonds"] = bonds;
+  r["porosity"] = porosity;
+  r["porosity_definition"] = "1 - (sum of disk areas) / (bounding-box area)";
+  r["rho_continuum_kg_m3"] = rho_c;
+  r["mean_radius_m"] = m.mean_radius();
+  r["coordination_number"] = p.size() ? 2.0 * bonds / static_cast<double>(p.size()) : 0.0;
+  r["strip_sizes"] = strips;
+  r["bounding_box_m"] = {b.xmin, b.xmax, b.ymin, b.ymax};
+  r["metrics"] = json::array({
+      {{"name", "n_particles"}, {"value", p.size()}, {"unit", "1"}},
+      {{"name", "porosity"}, {"value", porosity}, {"unit", "1"}},
+      {{"name", "rho_continuum"}, {"value", rho_c}, {"unit", "kg/m^3"}},
+      {{"name", "coordination_number"}, {"value", r["coordination_number"]}, {"unit", "1"}},
+  });
+  if (m.meta.contains("c_p_analytic_m_s"))
+    r["metrics"].push_back(
+        {{"name", "c_p_analytic"}, {"value", m.meta["c_p_analytic_m_s"]}, {"unit", "m/s"}});
+  return r;
+}
+
+}  // namespace bpm

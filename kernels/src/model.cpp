@@ -1,0 +1,140 @@
+#include "bpm/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bpm {
+
+std::uint8_t Model::law_for_pair(std::uint32_t i, std::uint32_t j) const {
+  const GroupMask gi = particles.groups[i], gj = particles.groups[j];
+  for (const auto& r : pair_rules)
+    if (((gi & r.a) && (gj & r.b)) || ((gi & r.b) && (gj & r.a))) return r.law;
+  return 0;
+}
+
+std::vector<std::uint32_t> Model::members(const std::string& group) const {
+  const GroupMask bit = groups.bit(group);
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < particles.size(); ++i)
+    if (particles.groups[i] & bit) out.push_back(i);
+  return out;
+}
+
+double Model::total_mass() const {
+  double s = 0.0;
+  for (double m : particles.mass) s += m;
+  return s;
+}
+
+double Model::mean_radius() const {
+  double s = 0.0;
+  for (double r : particles.radius) s += r;
+  return particles.size() ? s / static_cast<double>(particles.size()) : 0.0;
+}
+
+Box bounding_box(const Particles& p) {
+  Box b{kInf, -kInf, kInf, -kInf};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    b.xmin = std::min(b.xmin, p.x[i] - p.radius[i]);
+    b.xmax = std::max(b.xmax, p.x[i] + p.radius[i]);
+    b.ymin = std::min(b.ymin, p.y[i] - p.radius[i]);
+    b.ymax = std::max(b.ymax, p.y[i] + p.radius[i]);
+  }
+  return b;
+}
+
+static double overlap_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
+  return p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+}
+
+// Per-ball sums of translational (kn+ks) and rotational (ks r^2) stiffness
+// over the contacts that carry force now.
+struct StiffnessSums {
+  std::vector<double> translation, rotation;
+};
+
+static StiffnessSums stiffness_sums(const Model& m) {
+  const auto& p = m.particles;
+  StiffnessSums s{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
+  const auto& c = m.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto i = c.i[k], j = c.j[k];
+    if (!c.bonded[k] && overlap_of(p, i, j) <= 0.0) continue;
+    const auto& law = m.laws[c.law[k]];
+    const double kn = std::visit([](const auto& l) { return l.max_normal_stiffness(); }, law);
+    const double ks = std::visit([](const auto& l) { return l.max_shear_stiffness(); }, law);
+    s.translation[i] += kn + ks;
+    s.translation[j] += kn + ks;
+    s.rotation[i] += ks * p.radius[i] * p.radius[i];
+    s.rotation[j] += ks * p.radius[j] * p.radius[j];
+  }
+  return s;
+}
+
+double critical_timestep(const Model& m) {
+  const auto s = stiffness_sums(m);
+  const auto& p = m.particles;
+  double dt = kInf;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (s.translation[i] > 0.0 && p.inv_mass[i] > 0.0)
+      dt = std::min(dt, std::sqrt(1.0 / (p.inv_mass[i] * s.translation[i])));
+    if (s.rotation[i] > 0.0 && p.inv_inertia[i] > 0.0)
+      dt = std::min(dt, std::sqrt(1.0 / (p.inv_inertia[i] * s.rotation[i])));
+  }
+  return dt;
+}
+
+void scale_densities(Model& m, double dt) {
+  const auto s = stiffness_sums(m);
+  auto& p = m.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (s.translation[i] <= 0.0) continue;  // a free ball keeps its own inertia
+    p.inv_mass[i] = 1.0 / (s.translation[i] * dt * dt);
+    // balls with no shear stiffness still need a finite rotational inertia
+    const double krot = s.rotation[i] > 0.0 ? s.rotation[i]
+                                            : s.translation[i] * p.radius[i] * p.radius[i];
+    p.inv_inertia[i] = 1.0 / (krot * dt * dt);
+  }
+}
+
+double kinetic_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) / p.inv_mass[i] +
+         0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+  return e;
+}
+
+static double normal_energy(const ContactLaw& law, double u, double r_min, bool bonded) {
+  if (const auto* l = std::get_if<LinearBondedLaw>(&law))
+    return (u > 0.0 || bonded) ? 0.5 * l->p.kn * u * u : 0.0;
+  const auto& j = std::get<JointBilinearLaw>(law).p;
+  if (u <= 0.0) return 0.0;
+  const double us = j.d_radius * r_min, ki = j.d_ki * j.kn, kf = j.d_kf * j.kn;
+  if (u <= us) return 0.5 * ki * u * u;
+  return 0.5 * ki * us * us + ki * us * (u - us) + 0.5 * kf * (u - us) * (u - us);
+}
+
+static double current_shear_stiffness(const ContactLaw& law, double u, double r_min) {
+  if (const auto* l = std::get_if<LinearBondedLaw>(&law)) return l->p.ks;
+  const auto& j = std::get<JointBilinearLaw>(law).p;
+  return j.ks * (u > j.d_radius * r_min ? j.d_kf : j.d_ki);
+}
+
+double spring_energy(const Model& m) {
+  const auto& p = m.particles;
+  const auto& c = m.contacts;
+  double e = 0.0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto i = c.i[k], j = c.j[k];
+    const double u = overlap_of(p, i, j);
+    const double r_min = std::min(p.radius[i], p.radius[j]);
+    const auto& law = m.laws[c.law[k]];
+    e += normal_energy(law, u, r_min, c.bonded[k]);
+    const double ks = current_shear_stiffness(law, u, r_min);
+    if (ks > 0.0) e += 0.5 * c.shear_force[k] * c.shear_force[k] / ks;
+  }
+  return e;
+}
+
+}  // namespace bpm

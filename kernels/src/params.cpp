@@ -1,0 +1,94 @@
+#include "bpm/params.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace bpm {
+
+static std::string range_text(double lo, double hi, bool open_lo) {
+  std::ostringstream s;
+  s << (open_lo ? "(" : "[") << lo << ", " << hi << (std::isinf(hi) ? ")" : "]");
+  return s.str();
+}
+
+static double number_of(const json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key))
+    throw InputError("missing parameter '" + key + "'");
+  const auto& v = j.at(key);
+  if (!v.is_number())
+    throw InputError("parameter '" + key + "' = " + v.dump() + " is not a number");
+  return v.get<double>();
+}
+
+double require_number(const json& j, const std::string& key, double lo, double hi) {
+  const double v = number_of(j, key);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream s;
+    s << "parameter '" << key << "' = " << v << " is out of range " << range_text(lo, hi, false);
+    throw InputError(s.str());
+  }
+  return v;
+}
+
+double require_positive(const json& j, const std::string& key, double hi) {
+  const double v = number_of(j, key);
+  if (!(v > 0.0 && v <= hi)) {
+    std::ostringstream s;
+    s << "parameter '" << key << "' = " << v << " is out of range " << range_text(0.0, hi, true);
+    throw InputError(s.str());
+  }
+  return v;
+}
+
+long long require_integer(const json& j, const std::string& key, long long lo, long long hi) {
+  const double v = number_of(j, key);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+    std::ostringstream s;
+    s << "parameter '" << key << "' = " << v << " must be an integer in [" << lo << ", " << hi << "]";
+    throw InputError(s.str());
+  }
+  return static_cast<long long>(v);
+}
+
+std::string require_string(const json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key)) throw InputError("missing parameter '" + key + "'");
+  if (!j.at(key).is_string())
+    throw InputError("parameter '" + key + "' = " + j.at(key).dump() + " is not a string");
+  return j.at(key).get<std::string>();
+}
+
+std::vector<double> require_number_list(const json& j, const std::string& key, double lo,
+                                        double hi) {
+  if (!j.is_object() || !j.contains(key)) throw InputError("missing parameter '" + key + "'");
+  const auto& v = j.at(key);
+  if (!v.is_array() || v.empty())
+    throw InputError("parameter '" + key + "' = " + v.dump() + " is not a non-empty list");
+  std::vector<double> out;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    out.push_back(require_number(json{{key + "[" + std::to_string(k) + "]", v[k]}},
+                                 key + "[" + std::to_string(k) + "]", lo, hi));
+  return out;
+}
+
+void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
+                         const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": parameters must be a JSON object");
+  std::set<std::string> k(known.begin(), known.end());
+  for (const auto& item : j.items())
+    if (!k.count(item.key()))
+      throw InputError(where + ": unknown parameter '" + item.key() + "'");
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open '" + path + "'");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError("'" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace bpm

@@ -1,0 +1,129 @@
+#include "bpm/wave.hpp"
+
+#include <cmath>
+
+#include "bpm/progress.hpp"
+
+namespace bpm {
+
+double Ricker::operator()(double t) const {
+  const double a = kPi * frequency * (t - shift);
+  return amplitude * (1.0 - 2.0 * a * a) * std::exp(-a * a);
+}
+
+WaveTestParams WaveTestParams::from_json(const json& j) {
+  reject_unknown_keys(j, {"frequency_Hz", "amplitude_m_s", "shift_periods", "dt_s", "duration_s",
+                          "sections_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
+                          "record_every"},
+                      "dynamic-inject");
+  WaveTestParams w;
+  w.frequency = require_positive(j, "frequency_Hz", 1e8);
+  w.amplitude = require_positive(j, "amplitude_m_s", 100.0);
+  w.shift_periods = require_number(j, "shift_periods", 0.5, 100.0);
+  w.dt = require_positive(j, "dt_s", 1.0);
+  w.duration = require_positive(j, "duration_s", 100.0);
+  w.sections = require_number_list(j, "sections_m", 0.0, 100.0);
+  w.probes_per_section = static_cast<int>(require_integer(j, "probes_per_section", 1, 1000));
+  w.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
+  w.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
+  w.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
+  return w;
+}
+
+Probes choose_probes(const Model& m, const std::vector<double>& heights, int per_section) {
+  const auto& p = m.particles;
+  const Box b = bounding_box(p);
+  Probes pr;
+  pr.heights = heights;
+  for (double h : heights) {
+    if (h > b.height())
+      throw InputError("section at " + std::to_string(h) + " m lies above the specimen (height " +
+                       std::to_string(b.height()) + " m)");
+    std::vector<std::uint32_t> row;
+    for (int k = 0; k < per_section; ++k) {
+      const double tx = b.xmin + b.width() * (k + 0.5) / per_section, ty = b.ymin + h;
+      std::uint32_t best = 0;
+      double best_d = kInf;
+      for (std::uint32_t i = 0; i < p.size(); ++i) {
+        const double d = std::hypot(p.x[i] - tx, p.y[i] - ty);
+        if (d < best_d) { best_d = d; best = i; }
+      }
+      row.push_back(best);
+    }
+    pr.balls.push_back(row);
+  }
+  return pr;
+}
+
+std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTestParams& w) {
+  const Box b = bounding_box(m.particles);
+  const double rho = m.meta.at("rho_continuum_kg_m3").get<double>();
+  BoundaryCondition bottom;
+  bottom.group = "bottom";
+  bottom.fixed = kDofX | kDofRot;
+  bottom.velocity_y = Ricker{w.frequency, w.amplitude, w.shift_periods / w.frequency};
+  BoundaryCondition top;
+  top.group = "top";
+  top.absorbing = Absorbing{1, rho, w.absorb_cp, w.absorb_cs};
+  top.bf_depth = strip_bf_depth(m, "top", b.width());
+  BoundaryCondition left, right;
+  left.group = "left";
+  right.group = "right";
+  left.fixed = right.fixed = kDofX;
+  return {bottom, top, left, right};
+}
+
+Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
+  const Probes probes = choose_probes(m, w.sections, w.probes_per_section);
+  StepSettings s{.dt = w.dt};
+  // Runaway: more kinetic energy than the whole model moving at 100x the
+  // pulse amplitude can only come from an instability.
+  s.max_kinetic_energy = 0.5 * m.total_mass() * std::pow(100.0 * w.amplitude, 2);
+  auto boundaries = build_boundaries(m, wave_test_boundaries(m, w));
+  Stepper stepper(m, s, std::move(boundaries));
+  const long n_steps = static_cast<long>(std::ceil(w.duration / w.dt));
+  const Ricker input{w.frequency, w.amplitude, w.shift_periods / w.frequency};
+
+  Traces t;
+  t.dt = w.dt * w.record_every;
+  t.t0 = 0.5 * w.dt;
+  json sections = json::array();
+  for (std::size_t k = 0; k < probes.heights.size(); ++k) {
+    json ids = json::array();
+    for (std::size_t q = 0; q < probes.balls[k].size(); ++q) {
+      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(q);
+      t.names.push_back(base + "_vy");
+      t.names.push_back(base + "_vx");
+      ids.push_back(m.particles.id[probes.balls[k][q]]);
+    }
+    sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids}});
+  }
+  t.names.push_back("input_vy");
+  t.meta = {{"sections", sections}, {"frequency_Hz", w.frequency},
+            {"amplitude_m_s", w.amplitude}, {"shift_s", input.shift},
+            {"mean_radius_m", m.mean_radius()}};
+  const long n_samples = (n_steps + w.record_every - 1) / w.record_every;
+  t.data.assign(t.names.size(), std::vector<double>());
+  for (auto& ch : t.data) ch.reserve(n_samples);
+
+  Progress progress("dynamic-inject", n_steps);
+  const auto& p = m.particles;
+  for (long k = 0; k < n_steps; ++k) {
+    const double t_half = stepper.time() + 0.5 * w.dt;
+    stepper.step();
+    if (k % w.record_every == 0) {  // record
+      std::size_t c = 0;
+      for (const auto& row : probes.balls)
+        for (auto i : row) {
+          t.data[c++].push_back(p.vy[i]);
+          t.data[c++].push_back(p.vx[i]);
+        }
+      t.data[c].push_back(input(t_half));
+    }
+    if (show_progress) progress.update(k, stepper.time());
+  }
+  if (show_progress) progress.finish(n_steps, stepper.time());
+  return t;
+}
+
+}  // namespace bpm
