@@ -109,6 +109,7 @@ def inject_params(static, packing_report):
 def extract_params(config):
     w = config["waves"]
     return {
+        "mode": "speed",
         "speed_sections": list(w["speed_sections"]),
         "reference_section": w["reference_section"],
     }

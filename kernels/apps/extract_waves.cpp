@@ -1,11 +1,14 @@
-// extract-waves: arrival times, peak amplitudes and wave speed from traces.
+// extract-waves: arrival times, peak amplitudes and wave speed from traces
+// (mode "speed"), or the input, reflected and transmitted waves across a
+// joint and their spectra (mode "joint", see bpm/joint_waves.hpp).
 #include "app_main.hpp"
+#include "bpm/joint_waves.hpp"
 #include "bpm/signal.hpp"
 
 namespace {
 
 bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
-  bpm::reject_unknown_keys(j, {"speed_sections", "reference_section"}, "extract-waves");
+  bpm::reject_unknown_keys(j, {"mode", "speed_sections", "reference_section"}, "extract-waves");
   const std::size_t n = bpm::section_count(t);
   const auto nmax = static_cast<long long>(n) - 1;
   const auto ref = static_cast<std::size_t>(bpm::require_integer(j, "reference_section", 0, nmax));
@@ -56,15 +59,28 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Extract arrival times, peak amplitudes and wave speed from wave traces.",
+  CLI::App app{"Extract arrival times and wave speed (mode \"speed\"), or the input, reflected "
+               "and transmitted waves across a joint (mode \"joint\"), from wave traces.",
                "extract-waves"};
-  std::string params, traces, out;
-  app.add_option("--params", params, "analysis parameters (JSON)")->required();
+  std::string params, traces, reference, out;
+  app.add_option("--params", params, "analysis parameters (JSON, with \"mode\")")->required();
   app.add_option("--traces", traces, "trace file (BPMTRACE)")->required();
+  app.add_option("--reference", reference,
+                 "joint mode: traces of the same model and load without the joint (BPMTRACE)");
   app.add_option("--out", out, "result to write (JSON)")->required();
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
+    const std::string mode = bpm::require_string(j, "mode");
     const auto t = bpm::load_traces(traces);
-    bpm::write_json_atomically(out, analyse(t, j));
+    if (mode == "speed") {
+      bpm::write_json_atomically(out, analyse(t, j));
+    } else if (mode == "joint") {
+      if (reference.empty()) throw bpm::InputError("mode \"joint\" needs --reference");
+      const auto ref = bpm::load_traces(reference);
+      const auto w = bpm::extract_joint_waves(t, ref, bpm::JointWaveParams::from_json(j));
+      bpm::write_json_atomically(out, bpm::to_json(w));
+    } else {
+      throw bpm::InputError("parameter 'mode' = \"" + mode + "\" is not one of speed, joint");
+    }
   });
 }

@@ -88,20 +88,24 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   t.dt = w.dt * w.record_every;
   t.t0 = 0.5 * w.dt;
   json sections = json::array();
+  const Box box = bounding_box(m.particles);
   for (std::size_t k = 0; k < probes.heights.size(); ++k) {
     json ids = json::array();
+    double y_sum = 0.0;  // where the probes actually are, for travel times
     for (std::size_t q = 0; q < probes.balls[k].size(); ++q) {
       const std::string base = "s" + std::to_string(k) + "p" + std::to_string(q);
       t.names.push_back(base + "_vy");
       t.names.push_back(base + "_vx");
       ids.push_back(m.particles.id[probes.balls[k][q]]);
+      y_sum += m.particles.y[probes.balls[k][q]] - box.ymin;
     }
-    sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids}});
+    sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids},
+                        {"probe_height_m", y_sum / static_cast<double>(probes.balls[k].size())}});
   }
   t.names.push_back("input_vy");
   t.meta = {{"sections", sections}, {"frequency_Hz", w.frequency},
             {"amplitude_m_s", w.amplitude}, {"shift_s", input.shift},
-            {"mean_radius_m", m.mean_radius()}};
+            {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()}};
   const long n_samples = (n_steps + w.record_every - 1) / w.record_every;
   t.data.assign(t.names.size(), std::vector<double>());
   for (auto& ch : t.data) ch.reserve(n_samples);

@@ -18,7 +18,7 @@ REQUIRED = {
     "dynamic-inject": ["frequency_Hz", "amplitude_m_s", "shift_periods", "dt_s", "duration_s",
                        "sections_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
                        "record_every"],
-    "extract-waves": ["speed_sections", "reference_section"],
+    "extract-waves": ["mode", "speed_sections", "reference_section"],
 }
 
 

@@ -1,0 +1,20 @@
+// fit-ddt: DDT dynamic stiffness of a joint from extract-waves' joint-mode
+// result (K_T from transmission, K_R from reflection, energy balance, group
+// delay); see bpm/ddt.hpp.
+#include "app_main.hpp"
+#include "bpm/ddt.hpp"
+#include "bpm/joint_waves.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fit the DDT joint stiffness to transmitted and reflected spectra.", "fit-ddt"};
+  std::string params, waves, out;
+  app.add_option("--params", params, "fit parameters (JSON: rho_kg_m3, c_p_m_s, band_fraction)")
+      ->required();
+  app.add_option("--waves", waves, "extract-waves result of mode \"joint\" (JSON)")->required();
+  app.add_option("--out", out, "result to write (JSON)")->required();
+  return bpm::app_main(app, argc, argv, [&] {
+    const auto p = bpm::ddt::AnalysisParams::from_json(bpm::read_json_file(params));
+    const auto w = bpm::joint_waves_from_json(bpm::read_json_file(waves));
+    bpm::write_json_atomically(out, bpm::ddt::analyse(w, p));
+  });
+}
