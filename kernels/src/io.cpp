@@ -36,13 +36,14 @@ struct Reader {
   const std::string& bytes;
   std::size_t pos = 0;
   std::string path;
-  void need(std::size_t n) const {
-    if (pos + n > bytes.size())
+  // n items of `size` bytes; written so that a corrupted count cannot overflow
+  void need(std::size_t n, std::size_t size = 1) const {
+    if (n > (bytes.size() - pos) / size)
       throw InputError("'" + path + "' is truncated: the payload ends early");
   }
   template <class T>
   void array(std::vector<T>& v, std::size_t n) {
-    need(n * sizeof(T));
+    need(n, sizeof(T));
     v.resize(n);
     std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
     pos += n * sizeof(T);

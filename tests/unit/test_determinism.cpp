@@ -1,0 +1,123 @@
+// Determinism of the artefacts: the same parameters give byte-identical state
+// and trace files, and the traces do not depend on the number of threads.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "bpm/io.hpp"
+
+namespace fs = std::filesystem;
+using bpm::json;
+
+namespace {
+
+const fs::path kBin = BPM_BIN_DIR;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "bpm_det_XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Runs a command in `cwd`; returns the exit code, puts stderr in `err`.
+int sh(const fs::path& cwd, const std::string& cmd, std::string& err) {
+  const std::string full = "cd '" + cwd.string() + "' && " + cmd + " 2>stderr.txt";
+  const int status = std::system(full.c_str());
+  err = read_bytes(cwd / "stderr.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+// Small enough to run in a second, large enough (more than 4 x 4096 balls)
+// that the stepper cuts it into several chunks, which threads share.
+json packing_params() {
+  return {{"kind", "hexagonal"},      {"width_m", 0.09},         {"height_m", 0.3},
+          {"radius_m", 0.000665},     {"kn_N_per_m", 6.2e10},    {"ks_N_per_m", 2.48e10},
+          {"rho_ball_kg_m3", 2977},   {"friction", 0.5},         {"bond_normal_strength_N", 1e30},
+          {"bond_shear_strength_N", 1e30}, {"strip_depth_m", 0.001}};
+}
+
+// A 100 kHz pulse: it has entered the specimen and passed the first
+// section by the end, so the traces carry a real signal.
+json inject_params() {
+  return {{"frequency_Hz", 1e5},       {"amplitude_m_s", 0.0088}, {"shift_periods", 1.5},
+          {"dt_s", 5e-8},              {"duration_s", 4e-5},      {"sections_m", {0.004, 0.04, 0.1}},
+          {"probes_per_section", 5},   {"absorb_cp_m_s", 6306.8}, {"absorb_cs_m_s", 4459.6},
+          {"record_every", 2}};
+}
+
+// packing + dynamic-inject in `dir` with OMP_NUM_THREADS=threads.
+void pipeline(const TempDir& dir, int threads) {
+  std::ofstream(dir / "pack.json") << packing_params().dump();
+  std::ofstream(dir / "inject.json") << inject_params().dump();
+  const std::string env = "OMP_NUM_THREADS=" + std::to_string(threads) + " ";
+  std::string err;
+  ASSERT_EQ(sh(dir.path, env + "'" + (kBin / "packing").string() +
+                             "' --params pack.json --out s.state --report r.json",
+                err),
+            0)
+      << err;
+  ASSERT_EQ(sh(dir.path, env + "'" + (kBin / "dynamic-inject").string() +
+                             "' --params inject.json --state s.state --traces t.trace "
+                             "--summary summary.json",
+                err),
+            0)
+      << err;
+}
+
+}  // namespace
+
+TEST(Determinism, SameParametersGiveIdenticalFiles) {
+  TempDir a, b;
+  pipeline(a, 2);
+  pipeline(b, 2);
+  if (HasFatalFailure()) return;
+  const auto state = read_bytes(a / "s.state");
+  ASSERT_GT(state.size(), 1000000u);
+  EXPECT_TRUE(state == read_bytes(b / "s.state")) << "state files differ";
+  EXPECT_TRUE(read_bytes(a / "r.json") == read_bytes(b / "r.json")) << "packing reports differ";
+  const auto trace = read_bytes(a / "t.trace");
+  EXPECT_TRUE(trace == read_bytes(b / "t.trace")) << "trace files differ";
+
+  // the comparison is not vacuous: enough balls for several chunks, and
+  // the pulse has reached the first section
+  const auto m = bpm::load_state(a / "s.state");
+  EXPECT_GT(m.particles.size(), 4u * 4096u);
+  const auto t = bpm::load_traces(a / "t.trace");
+  double peak = 0.0;
+  for (const auto& v : t.channel("s1p2_vy")) peak = std::max(peak, std::abs(v));
+  EXPECT_GT(peak, 0.1 * 0.0088) << "no signal at section 1";
+}
+
+TEST(Determinism, TracesDoNotDependOnThreads) {
+  TempDir one, two;
+  pipeline(one, 1);
+  pipeline(two, 2);
+  if (HasFatalFailure()) return;
+  EXPECT_TRUE(read_bytes(one / "s.state") == read_bytes(two / "s.state")) << "state files differ";
+  const auto t1 = bpm::load_traces(one / "t.trace");
+  const auto t2 = bpm::load_traces(two / "t.trace");
+  ASSERT_EQ(t1.names, t2.names);
+  for (std::size_t c = 0; c < t1.data.size(); ++c)
+    EXPECT_TRUE(t1.data[c] == t2.data[c]) << "channel " << t1.names[c] << " depends on threads";
+  EXPECT_TRUE(read_bytes(one / "t.trace") == read_bytes(two / "t.trace")) << "trace files differ";
+}

@@ -1,0 +1,154 @@
+// Golden force tables of the contact laws: one generic driver over every
+// tests/golden/<law>.json. The tables are written by tests/golden/make_golden.py
+// from the formulas in the header comments of bpm/laws.hpp, independently of
+// the C++ code. Both sides evaluate the same formulas in IEEE double, only
+// sometimes associated differently (e.g. kn*(d_ki*U* + d_kf*(U-U*)) against
+// d_ki*kn*U* + d_kf*kn*(U-U*)), so a relative tolerance of 1e-12 (some
+// thousand ulp) is ample: any difference of substance is many orders larger.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "bpm/laws.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kRelTol = 1e-12;
+
+std::vector<fs::path> golden_files() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(BPM_GOLDEN_DIR))
+    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bpm::json read(const fs::path& p) {
+  std::ifstream in(p);
+  return bpm::json::parse(in);
+}
+
+// |a - b| <= tol * max(|a|, |b|): an expected zero must come out exactly zero.
+::testing::AssertionResult close(double expected, double actual) {
+  const double scale = std::max(std::abs(expected), std::abs(actual));
+  if (std::abs(expected - actual) <= kRelTol * scale) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "expected " << expected << ", got " << actual << " (relative difference "
+         << std::abs(expected - actual) / scale << ")";
+}
+
+}  // namespace
+
+TEST(GoldenLaws, EveryLawInTheTableHasAGoldenFile) {
+  std::set<std::string> files;
+  for (const auto& p : golden_files()) files.insert(p.stem().string());
+  for (const auto& entry : bpm::kLawTable)
+    EXPECT_TRUE(files.count(entry.name)) << "no golden table " << BPM_GOLDEN_DIR << "/"
+                                         << entry.name << ".json";
+}
+
+TEST(GoldenLaws, ForcesMatchTheTables) {
+  const auto files = golden_files();
+  ASSERT_GE(files.size(), bpm::kLawTable.size());
+  for (const auto& path : files) {
+    SCOPED_TRACE(path.string());
+    const auto table = read(path);
+    const std::string name = table.at("law");
+    EXPECT_EQ(name, path.stem().string()) << "a table is named after its law";
+    const bpm::ContactLaw law = bpm::make_law(name, table.at("params"));
+    EXPECT_EQ(bpm::law_name(law), name);
+    const auto& cases = table.at("cases");
+    ASSERT_GE(cases.size(), 10u);
+    for (const auto& c : cases) {
+      SCOPED_TRACE(c.value("what", std::string("?")));
+      const bpm::ContactGeometry g{c.at("overlap_m"), c.at("r_min_m"), c.at("shear_rate_m_s"),
+                                   c.at("dt_s")};
+      const bpm::ContactHistory h{c.at("shear_force_in_N"), c.at("bonded_in")};
+      const auto r = std::visit([&](const auto& l) { return l.force(g, h); }, law);
+      EXPECT_TRUE(close(c.at("normal_force_N"), r.normal_force)) << "normal force";
+      EXPECT_TRUE(close(c.at("shear_force_N"), r.next.shear_force)) << "shear force";
+      EXPECT_EQ(c.at("bonded").get<bool>(), r.next.bonded) << "bond state";
+    }
+  }
+}
+
+// The tables must cover what the laws are about; this guards against a
+// regenerated table silently losing its interesting cases.
+TEST(GoldenLaws, TablesCoverEveryRegime) {
+  {
+    const auto t = read(fs::path(BPM_GOLDEN_DIR) / "linear_bonded.json");
+    const auto& p = t.at("params");
+    const double mu = p.at("friction"), sn = p.at("bond_normal_strength_N");
+    int compression = 0, tension_bonded = 0, gap_unbonded = 0, coulomb = 0, break_tension = 0,
+        break_shear = 0;
+    for (const auto& c : t.at("cases")) {
+      const double u = c.at("overlap_m"), fn = c.at("normal_force_N"), fs = c.at("shear_force_N");
+      const bool in = c.at("bonded_in"), out = c.at("bonded");
+      compression += u > 0.0 && fn > 0.0;
+      tension_bonded += u < 0.0 && in && out && fn < 0.0;
+      gap_unbonded += u < 0.0 && !in && fn == 0.0;
+      coulomb += !out && fn > 0.0 && std::abs(fs) == mu * fn;
+      break_tension += in && !out && u < 0.0 && -double(p.at("kn_N_per_m")) * u > sn;
+      break_shear += in && !out && u > 0.0;
+    }
+    EXPECT_GT(compression, 0);
+    EXPECT_GT(tension_bonded, 0);
+    EXPECT_GT(gap_unbonded, 0);
+    EXPECT_GT(coulomb, 1);
+    EXPECT_GT(break_tension, 0);
+    EXPECT_GT(break_shear, 0);
+  }
+  {
+    const auto t = read(fs::path(BPM_GOLDEN_DIR) / "joint_bilinear.json");
+    const auto& p = t.at("params");
+    const double mu = p.at("friction"), d_radius = p.at("d_radius");
+    int gap = 0, first = 0, at_switch = 0, second = 0, sliding_first = 0, sliding_second = 0;
+    for (const auto& c : t.at("cases")) {
+      const double u = c.at("overlap_m"), us = d_radius * double(c.at("r_min_m"));
+      const double fn = c.at("normal_force_N"), fs = c.at("shear_force_N");
+      gap += u <= 0.0 && fn == 0.0;
+      first += u > 0.0 && u < us;
+      at_switch += u == us;
+      second += u > us;
+      sliding_first += u > 0.0 && u <= us && fn > 0.0 && std::abs(fs) == mu * fn;
+      sliding_second += u > us && std::abs(fs) == mu * fn;
+    }
+    EXPECT_GT(gap, 0);
+    EXPECT_GT(first, 0);
+    EXPECT_GT(at_switch, 0);
+    EXPECT_GT(second, 0);
+    EXPECT_GT(sliding_first, 0);
+    EXPECT_GT(sliding_second, 0);
+  }
+}
+
+// Fig. 8: the bilinear normal force is continuous at U* = d_radius * r_min.
+TEST(GoldenLaws, JointLawIsContinuousAtTheSwitchPoint) {
+  const auto t = read(fs::path(BPM_GOLDEN_DIR) / "joint_bilinear.json");
+  const auto law = bpm::make_law("joint_bilinear", t.at("params"));
+  const auto& jl = std::get<bpm::JointBilinearLaw>(law);
+  const double r_min = 6.65e-4, us = jl.p.d_radius * r_min;
+  auto fn = [&](double u) { return jl.force({u, r_min, 0.0, 5e-8}, {0.0, false}).normal_force; };
+  const double below = fn(std::nextafter(us, 0.0)), at = fn(us), above = fn(std::nextafter(us, 1.0));
+  EXPECT_LE(below, at);
+  EXPECT_LE(at, above);
+  EXPECT_NEAR(above, at, 1e-12 * at);
+  EXPECT_NEAR(below, at, 1e-12 * at);
+  EXPECT_FALSE(jl.second_branch({us, r_min, 0.0, 5e-8}));
+  EXPECT_TRUE(jl.second_branch({std::nextafter(us, 1.0), r_min, 0.0, 5e-8}));
+}
+
+// The tables on disk are what make_golden.py writes now.
+TEST(GoldenLaws, TablesAreUpToDateWithTheGenerator) {
+  if (std::system("python3 -c 'pass' >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  const std::string cmd =
+      std::string("python3 '") + BPM_GOLDEN_DIR + "/make_golden.py' --check";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
