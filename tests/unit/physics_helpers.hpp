@@ -1,0 +1,78 @@
+// Small helpers shared by the physics unit tests (collision, energy,
+// absorbing boundary, wave speed, timestep).
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <omp.h>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bpm/lattice.hpp"
+#include "bpm/model.hpp"
+
+namespace bpm::test {
+
+// Runs the enclosed code on one OpenMP thread and restores the previous
+// setting. For models below 2 x 4096 balls the stepper has a single chunk,
+// so a second thread has no work and only adds a barrier per step; on a
+// loaded machine that barrier costs far more than the step itself.
+class SingleThread {
+ public:
+  SingleThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~SingleThread() { omp_set_num_threads(saved_); }
+  SingleThread(const SingleThread&) = delete;
+  SingleThread& operator=(const SingleThread&) = delete;
+
+ private:
+  int saved_;
+};
+
+// Bonds that never break, for lattices that must stay intact.
+inline constexpr double kUnbreakable = 1e30;  // N
+
+// A lattice of equal disks, every touching pair bonded with an unbreakable
+// bond; strips one ball row deep (strip_depth of half a radius).
+inline Model lattice(const std::string& kind, double width, double height, double radius,
+                     double kn, double ks, double rho_ball) {
+  const LatticeParams lp{kind, width, height, radius, kn, ks, rho_ball, 0.5,
+                         kUnbreakable, kUnbreakable, 0.5 * radius};
+  return build_lattice(lp);
+}
+
+// Adds a group `name` holding the balls for which pred(i) is true.
+template <class Pred>
+GroupMask add_group(Model& m, const std::string& name, Pred pred) {
+  const GroupMask bit = m.groups.add(name);
+  for (std::uint32_t i = 0; i < m.particles.size(); ++i)
+    if (pred(i)) m.particles.groups[i] |= bit;
+  return bit;
+}
+
+// The ball nearest to (x, y).
+inline std::uint32_t nearest_ball(const Particles& p, double x, double y) {
+  std::uint32_t best = 0;
+  double best_d = INFINITY;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const double d = std::hypot(p.x[i] - x, p.y[i] - y);
+    if (d < best_d) { best_d = d; best = i; }
+  }
+  return best;
+}
+
+// Kinetic energy (J) of the velocities v = (a + b) / 2, per ball, with the
+// integrator's masses: with a, b the half-step velocities before and after
+// a step this is the kinetic energy at the time of the positions.
+inline double centred_kinetic_energy(const Particles& p, const std::vector<double>& ax,
+                                     const std::vector<double>& ay,
+                                     const std::vector<double>& aw) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double vx = 0.5 * (ax[i] + p.vx[i]), vy = 0.5 * (ay[i] + p.vy[i]);
+    const double w = 0.5 * (aw[i] + p.omega[i]);
+    e += 0.5 * (vx * vx + vy * vy) / p.inv_mass[i] + 0.5 * w * w / p.inv_inertia[i];
+  }
+  return e;
+}
+
+}  // namespace bpm::test

@@ -1,0 +1,163 @@
+// The viscous (Lysmer-Kuhlemeyer) absorbing top strip at normal incidence
+// (Resende et al. 2010, Sect. 2.9: more than 99 % efficiency, P and S).
+//
+// Set-up: a narrow column of the rectangular lattice, 10 balls wide, with
+// laterally held sides. A Ricker pulse is injected by a prescribed velocity
+// of the bottom strip and travels up. The column is then exactly a bundle of
+// 1D chains:
+//   P (vertical motion, sides held in x): springs kn, c_p = sqrt(4 kn/(pi rho));
+//   S (horizontal motion, sides held in y, every rotation held): springs ks,
+//     c_s = sqrt(4 ks/(pi rho)).
+// The reflection is measured against a reference column twice as tall (free
+// top), from which no reflection reaches the probe within the window: at a
+// probe a few wavelengths below the absorbing top,
+//   reflection = max |v_absorbing - v_reference| / max |v_reference|.
+//
+// Expected size: for a chain of spacing a ending in a half-mass ball with a
+// dashpot Z = sqrt(k m) (which is what bf_depth rho_continuum c 2r gives for
+// this lattice), the reflection coefficient of a harmonic wave of phase step
+// theta = q a per ball is R = (cos(theta/2) - 1)/(cos(theta/2) + 1) ~ -theta^2/16.
+// At the pulse's 50 kHz, theta = 0.09 (P) and 0.14 (S): R ~ 0.05 % and 0.1 %;
+// the spectrum's tail up to ~3f raises the peak reflection a little. The
+// paper's 1 % is the requirement; the free top (R = 1) is the check that the
+// measure can fail.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "bpm/boundary.hpp"
+#include "bpm/stepper.hpp"
+#include "bpm/wave.hpp"
+#include "physics_helpers.hpp"
+
+namespace {
+
+using namespace bpm;
+
+// The paper's rectangular packing (Table 1), with ks = kn/2.5 for the S wave.
+constexpr double kR = 0.665e-3, kKn = 6.2e10, kKs = 2.48e10, kRho = 3438.0;
+constexpr double kWidth = 20.0 * kR;          // 10 balls
+constexpr double kHeight = 0.4;               // m, the absorbing column
+constexpr double kProbeHeight = 0.15;         // m above the bottom
+constexpr double kFrequency = 5e4;            // Hz
+constexpr double kAmplitude = 8.8e-3;         // m/s (0.1 MPa, NOTES Sect. 5)
+constexpr double kShiftPeriods = 1.5;
+constexpr double kDt = 5e-8;                  // s, the paper's step
+
+enum class Wave { P, S };
+enum class Top { Absorbing, Free };
+
+struct ColumnRun {
+  std::vector<double> v;  // probe velocity along the wave's motion, per step
+  double probe_x, probe_y;
+};
+
+double wave_speed(Wave w) {
+  return w == Wave::P ? lattice_cp("rectangular", kKn, kKs, kRho)
+                      : lattice_cs("rectangular", kKn, kKs, kRho);
+}
+
+ColumnRun run_column(double height, Wave wave, Top top_kind, long n_steps) {
+  const test::SingleThread one_thread;  // at most 6000 balls: one chunk
+  Model m = test::lattice("rectangular", kWidth, height, kR, kKn, kKs, kRho);
+  const Box box = bounding_box(m.particles);
+  const double rho_c = m.meta.at("rho_continuum_kg_m3").get<double>();
+  const double cp = lattice_cp("rectangular", kKn, kKs, kRho);
+  const double cs = lattice_cs("rectangular", kKn, kKs, kRho);
+  const Ricker pulse{kFrequency, kAmplitude, kShiftPeriods / kFrequency};
+  std::vector<BoundaryCondition> bcs;
+  BoundaryCondition bottom, left, right;
+  bottom.group = "bottom";
+  left.group = "left";
+  right.group = "right";
+  if (wave == Wave::P) {
+    bottom.velocity_y = pulse;
+    bottom.fixed = kDofX | kDofRot;
+    left.fixed = right.fixed = kDofX;
+  } else {
+    bottom.velocity_x = pulse;
+    bottom.fixed = kDofY | kDofRot;
+    left.fixed = right.fixed = kDofY;
+    test::add_group(m, "all", [](std::uint32_t) { return true; });
+    BoundaryCondition all;
+    all.group = "all";
+    all.fixed = kDofRot;  // no rotation: the chain of shear springs is exact
+    bcs.push_back(all);
+  }
+  bcs.push_back(bottom);
+  bcs.push_back(left);
+  bcs.push_back(right);
+  if (top_kind == Top::Absorbing) {
+    BoundaryCondition top;
+    top.group = "top";
+    top.absorbing = Absorbing{1, rho_c, cp, cs};
+    top.bf_depth = strip_bf_depth(m, "top", box.width());
+    bcs.push_back(top);
+  }
+  auto b = build_boundaries(m, bcs);
+  Stepper stepper(m, StepSettings{.dt = kDt}, std::move(b));
+  const auto& p = m.particles;
+  const auto probe = test::nearest_ball(p, 0.5 * (box.xmin + box.xmax), box.ymin + kProbeHeight);
+  ColumnRun r{{}, p.x[probe], p.y[probe]};
+  r.v.reserve(n_steps);
+  for (long n = 0; n < n_steps; ++n) {
+    stepper.step();
+    r.v.push_back(wave == Wave::P ? p.vy[probe] : p.vx[probe]);
+  }
+  return r;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double a = 0.0;
+  for (double x : v) a = std::max(a, std::abs(x));
+  return a;
+}
+
+double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
+  return d;
+}
+
+void check_absorption(Wave wave) {
+  const double c = wave_speed(wave);
+  const double below_top = kHeight - kProbeHeight;
+  // The window holds the whole pulse reflected at the top (it ends about
+  // 3/f after the source starts; half a period of margin) ...
+  const double t_end = 3.5 / kFrequency + (kHeight + below_top) / c;
+  // ... and ends before the reference column's own top reflection arrives.
+  const double t_reference_echo = (2.0 * (2.0 * kHeight) - kProbeHeight) / c;
+  ASSERT_LT(t_end, t_reference_echo);
+  ASSERT_GT(below_top, 2.0 * c / kFrequency) << "probe should be a few wavelengths below the top";
+  const long n = static_cast<long>(std::ceil(t_end / kDt));
+
+  const ColumnRun ref = run_column(2.0 * kHeight, wave, Top::Free, n);
+  const ColumnRun abs = run_column(kHeight, wave, Top::Absorbing, n);
+  const ColumnRun free = run_column(kHeight, wave, Top::Free, n);
+  ASSERT_EQ(ref.probe_x, abs.probe_x);
+  ASSERT_EQ(ref.probe_y, abs.probe_y);
+
+  const double incoming = max_abs(ref.v);
+  const double reflection = max_abs_difference(abs.v, ref.v) / incoming;
+  const double free_reflection = max_abs_difference(free.v, ref.v) / incoming;
+  std::printf("%s: c = %.1f m/s, wavelength %.1f mm, probe %.0f mm below the top; incoming peak "
+              "%.4g m/s (source %.4g); reflection: absorbing top %.3f %%, free top %.1f %%\n",
+              wave == Wave::P ? "P" : "S", c, 1e3 * c / kFrequency, 1e3 * below_top, incoming,
+              kAmplitude, 100.0 * reflection, 100.0 * free_reflection);
+  // The pulse reaches the probe at full amplitude: a 1D chain does not spread
+  // it, and at lambda/d >= 45 its dispersion changes the peak by ~1 %.
+  EXPECT_NEAR(incoming / kAmplitude, 1.0, 0.05);
+  // Resende et al.: more than 99 % efficiency.
+  EXPECT_LT(reflection, 0.01);
+  // A free end reflects the velocity pulse with the same sign and amplitude.
+  EXPECT_GT(free_reflection, 0.9);
+}
+
+TEST(AbsorbingBoundary, PWaveAtNormalIncidenceReflectsUnder1Percent) { check_absorption(Wave::P); }
+
+TEST(AbsorbingBoundary, SWaveAtNormalIncidenceReflectsUnder1Percent) { check_absorption(Wave::S); }
+
+}  // namespace
