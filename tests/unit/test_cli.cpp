@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -109,7 +110,9 @@ json inject_params() {
           {"record_every", 2}};
 }
 
-json extract_params() { return {{"speed_sections", {0, 1}}, {"reference_section", 0}}; }
+json extract_params() {
+  return {{"mode", "speed"}, {"speed_sections", {0, 1}}, {"reference_section", 0}};
+}
 
 }  // namespace
 
@@ -305,6 +308,12 @@ TEST_F(CliBadInput, InjectCorruptedState) {
   auto s = good_state();
   s[s.size() / 2] = static_cast<char>(s[s.size() / 2] ^ 0x04);
   inject_with(inject_params(), {"in.state", "corrupt", "checksum"}, s);
+  // a particle count in the header (not covered by the checksum) that
+  // overflows count * 8 bytes: bad input (exit 2), not an internal error
+  s = good_state();
+  const std::uint64_t count = std::uint64_t{1} << 61;
+  std::memcpy(s.data() + 16, &count, sizeof count);
+  inject_with(inject_params(), {"in.state", "truncated"}, s);
 }
 
 TEST_F(CliBadInput, InjectGivenATraceFile) {
@@ -358,6 +367,11 @@ TEST_F(CliBadInput, ExtractMissingAndUnknownKeys) {
   j = extract_params();
   j["reference"] = 0;
   extract_with(j, {"unknown parameter", "'reference'"});
+  j = extract_params();
+  j.erase("mode");
+  extract_with(j, {"missing parameter", "'mode'"});
+  j["mode"] = "fast";
+  extract_with(j, {"'mode'", "fast", "speed, joint"});
 }
 
 TEST_F(CliBadInput, ExtractGivenAStateFileOrATruncatedTrace) {

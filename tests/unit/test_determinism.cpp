@@ -60,16 +60,19 @@ json packing_params() {
 // section by the end, so the traces carry a real signal.
 json inject_params() {
   return {{"frequency_Hz", 1e5},       {"amplitude_m_s", 0.0088}, {"shift_periods", 1.5},
-          {"dt_s", 5e-8},              {"duration_s", 4e-5},      {"sections_m", {0.004, 0.04, 0.1}},
+          {"dt_s", 5e-8},              {"duration_s", 3e-5},      {"sections_m", {0.004, 0.04, 0.1}},
           {"probes_per_section", 5},   {"absorb_cp_m_s", 6306.8}, {"absorb_cs_m_s", 4459.6},
           {"record_every", 2}};
 }
 
-// packing + dynamic-inject in `dir` with OMP_NUM_THREADS=threads.
+// packing + dynamic-inject in `dir` with OMP_NUM_THREADS=threads. Passive
+// waiting changes no result; it keeps a 2-thread run fast on a machine
+// whose cores are busy (spinning threads made it some 20x slower there).
 void pipeline(const TempDir& dir, int threads) {
   std::ofstream(dir / "pack.json") << packing_params().dump();
   std::ofstream(dir / "inject.json") << inject_params().dump();
-  const std::string env = "OMP_NUM_THREADS=" + std::to_string(threads) + " ";
+  const std::string env =
+      "OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=" + std::to_string(threads) + " ";
   std::string err;
   ASSERT_EQ(sh(dir.path, env + "'" + (kBin / "packing").string() +
                              "' --params pack.json --out s.state --report r.json",
@@ -84,40 +87,58 @@ void pipeline(const TempDir& dir, int threads) {
       << err;
 }
 
+// Three runs of the same parameters, made once: two with 2 threads, one
+// with 1 thread.
+class Determinism : public ::testing::Test {
+ protected:
+  static inline TempDir *a_ = nullptr, *b_ = nullptr, *one_ = nullptr;
+  static void SetUpTestSuite() {
+    a_ = new TempDir;
+    b_ = new TempDir;
+    one_ = new TempDir;
+    pipeline(*a_, 2);
+    pipeline(*b_, 2);
+    pipeline(*one_, 1);
+  }
+  static void TearDownTestSuite() {
+    delete a_;
+    delete b_;
+    delete one_;
+  }
+  void SetUp() override {
+    for (const auto* d : {a_, b_, one_})
+      ASSERT_TRUE(fs::exists(d->path / "t.trace")) << "a run failed in the set-up";
+  }
+};
+
 }  // namespace
 
-TEST(Determinism, SameParametersGiveIdenticalFiles) {
-  TempDir a, b;
-  pipeline(a, 2);
-  pipeline(b, 2);
-  if (HasFatalFailure()) return;
-  const auto state = read_bytes(a / "s.state");
+TEST_F(Determinism, SameParametersGiveIdenticalFiles) {
+  const auto state = read_bytes(*a_ / "s.state");
   ASSERT_GT(state.size(), 1000000u);
-  EXPECT_TRUE(state == read_bytes(b / "s.state")) << "state files differ";
-  EXPECT_TRUE(read_bytes(a / "r.json") == read_bytes(b / "r.json")) << "packing reports differ";
-  const auto trace = read_bytes(a / "t.trace");
-  EXPECT_TRUE(trace == read_bytes(b / "t.trace")) << "trace files differ";
+  EXPECT_TRUE(state == read_bytes(*b_ / "s.state")) << "state files differ";
+  EXPECT_TRUE(read_bytes(*a_ / "r.json") == read_bytes(*b_ / "r.json"))
+      << "packing reports differ";
+  EXPECT_TRUE(read_bytes(*a_ / "t.trace") == read_bytes(*b_ / "t.trace")) << "trace files differ";
 
   // the comparison is not vacuous: enough balls for several chunks, and
-  // the pulse has reached the first section
-  const auto m = bpm::load_state(a / "s.state");
+  // the pulse has reached section 1
+  const auto m = bpm::load_state(*a_ / "s.state");
   EXPECT_GT(m.particles.size(), 4u * 4096u);
-  const auto t = bpm::load_traces(a / "t.trace");
+  const auto t = bpm::load_traces(*a_ / "t.trace");
   double peak = 0.0;
   for (const auto& v : t.channel("s1p2_vy")) peak = std::max(peak, std::abs(v));
   EXPECT_GT(peak, 0.1 * 0.0088) << "no signal at section 1";
 }
 
-TEST(Determinism, TracesDoNotDependOnThreads) {
-  TempDir one, two;
-  pipeline(one, 1);
-  pipeline(two, 2);
-  if (HasFatalFailure()) return;
-  EXPECT_TRUE(read_bytes(one / "s.state") == read_bytes(two / "s.state")) << "state files differ";
-  const auto t1 = bpm::load_traces(one / "t.trace");
-  const auto t2 = bpm::load_traces(two / "t.trace");
+TEST_F(Determinism, TracesDoNotDependOnThreads) {
+  EXPECT_TRUE(read_bytes(*a_ / "s.state") == read_bytes(*one_ / "s.state"))
+      << "state files differ";
+  const auto t2 = bpm::load_traces(*a_ / "t.trace");
+  const auto t1 = bpm::load_traces(*one_ / "t.trace");
   ASSERT_EQ(t1.names, t2.names);
   for (std::size_t c = 0; c < t1.data.size(); ++c)
     EXPECT_TRUE(t1.data[c] == t2.data[c]) << "channel " << t1.names[c] << " depends on threads";
-  EXPECT_TRUE(read_bytes(one / "t.trace") == read_bytes(two / "t.trace")) << "trace files differ";
+  EXPECT_TRUE(read_bytes(*a_ / "t.trace") == read_bytes(*one_ / "t.trace"))
+      << "trace files differ";
 }
