@@ -32,6 +32,21 @@ double Model::mean_radius() const {
   return particles.size() ? s / static_cast<double>(particles.size()) : 0.0;
 }
 
+void remove_particles(Model& m, const std::vector<char>& keep) {
+  const std::size_t n = m.particles.size();
+  std::vector<std::uint32_t> new_index(n, 0);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i]) new_index[i] = next++;
+  Contacts kept;
+  const auto& c = m.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (keep[c.i[k]] && keep[c.j[k]])
+      kept.push(new_index[c.i[k]], new_index[c.j[k]], c.shear_force[k], c.bonded[k], c.law[k]);
+  m.contacts = std::move(kept);
+  m.particles.compact(keep);
+}
+
 Box bounding_box(const Particles& p) {
   Box b{kInf, -kInf, kInf, -kInf};
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -30,6 +30,10 @@ struct Model {
   double mean_radius() const;
 };
 
+// Deletes the balls whose keep[i] is 0, and every contact that touched one;
+// the other contacts keep their history. Ball order is preserved.
+void remove_particles(Model& m, const std::vector<char>& keep);
+
 // Bounding box of the disks themselves (centre +- radius), m.
 struct Box {
   double xmin, xmax, ymin, ymax;

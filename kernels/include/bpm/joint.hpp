@@ -1,0 +1,25 @@
+// The rock joint (Resende et al. 2010, Sect. 2.5): balls are deleted in a
+// band at mid-height until no contact and no bond joins the two halves. The
+// balls of each half near the gap become the joint walls; a contact between
+// opposite walls uses the bilinear joint law (Fig. 8).
+#pragma once
+#include "bpm/model.hpp"
+
+namespace bpm {
+
+struct JointParams {
+  double height_fraction;   // 1, joint position as a fraction of the specimen height
+  double band_half_width;   // m, balls with centres closer than this to the joint line go first
+  double wall_gap;          // m, a ball is a wall ball when its surface is within this of the other half
+  JointBilinearLaw::Params law;
+  // kn_N_per_m / ks_N_per_m of the law are the rock's (law 0 of the model).
+  static JointParams from_json(const json& j, const Model& rock);
+};
+
+// Cuts the joint in place; returns the report (deleted balls, apertures,
+// roughness, wall sizes, the wall profiles) with a "metrics" list.
+// Adds groups "joint_upper" and "joint_lower" (the walls), "upper" and
+// "lower" (the halves), the joint law as law 1 and the pair rule.
+json cut_joint(Model& m, const JointParams& p);
+
+}  // namespace bpm
