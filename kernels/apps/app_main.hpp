@@ -14,8 +14,11 @@ template <class Body>
 int app_main(CLI::App& app, int argc, char** argv, Body&& body) {
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // bad command line: one line, exit 2
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", app.get_name().c_str(), e.what());
+    return 2;
   }
   try {
     body();

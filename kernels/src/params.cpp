@@ -74,11 +74,15 @@ std::vector<double> require_number_list(const json& j, const std::string& key, d
 
 void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
                          const std::string& where) {
-  if (!j.is_object()) throw InputError(where + ": parameters must be a JSON object");
+  if (!j.is_object()) throw InputError("the " + where + " parameters must be a JSON object");
   std::set<std::string> k(known.begin(), known.end());
   for (const auto& item : j.items())
-    if (!k.count(item.key()))
-      throw InputError(where + ": unknown parameter '" + item.key() + "'");
+    if (!k.count(item.key())) {
+      std::string allowed;
+      for (const auto& name : k) allowed += (allowed.empty() ? "" : ", ") + name;
+      throw InputError("unknown parameter '" + item.key() + "' in the " + where +
+                       " parameters (allowed: " + allowed + ")");
+    }
 }
 
 json read_json_file(const std::string& path) {
