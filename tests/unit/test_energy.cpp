@@ -99,8 +99,9 @@ EnergyRun run_energy(Lattice l, double local_damping) {
   // normal springs from spring_energy() before the step, the shear springs
   // from the shear forces after it, and the kinetic energy from the mean of
   // the velocities before and after it. (Between steps the stored shear
-  // force is one step behind the positions; spring_energy() read then mixes
-  // x_{n+1} normals with x_n shears, an O(omega dt) error for this test.)
+  // force belongs to the positions before the last move, so spring_energy()
+  // called then pairs the normal springs of x_{n+1} with the shear springs
+  // of x_n.)
   std::vector<double> vx0, vy0, w0;
   for (long n = 0; n < kSteps; ++n) {
     vx0 = p.vx; vy0 = p.vy; w0 = p.omega;  // v_{n-1/2}
@@ -120,7 +121,7 @@ EnergyRun run_energy(Lattice l, double local_damping) {
   return r;
 }
 
-TEST(EnergyConservation, UndampedBondedLatticeKeepsEnergyWithin1e4) {
+TEST(EnergyConservation, UndampedBondedLatticeKeepsEnergyToOnePartIn1e4) {
   const EnergyRun r = run_energy(energy_lattice(), 0.0);
   std::printf("dt = %.4g s, omega dt = %.4g, bound (omega dt)^2/4 = %.3g; over %ld steps: "
               "max |dE|/E0 = %.3g (centred), %.3g (half-step KE), %.3g (no shear springs), "
