@@ -155,12 +155,18 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
       {"input_s", t_in + 2.0 * (w.h_joint - w.h_input) / c},
       {"reflected_s", t_R + 2.0 * (w.h_reflected - y_bottom) / c},
       {"transmitted_s", t_T + 2.0 * (w.h_joint - y_bottom) / c}};
+  json margins = json::object(), warnings = json::array(), notes = json::array();
   if (joint.meta.contains("specimen_height_m")) {
+    // The top strip absorbs: its echo is weak (the linear-interface test
+    // passes with it inside the window), so it is a note, not a warning.
     const double top = joint.meta["specimen_height_m"].get<double>() - y_bottom;
-    next["transmitted_s"] =
-        std::min(next["transmitted_s"].get<double>(), t_T + 2.0 * (top - w.h_transmitted) / c);
+    const double echo = t_T + 2.0 * (top - w.h_transmitted) / c;
+    next["top_echo_at_transmitted_s"] = echo;
+    const double reach = win_T.t_start + joint.dt * static_cast<double>(n) - (echo - p.window_pre);
+    if (reach > 0.0)
+      notes.push_back("the transmitted window holds the absorbing top strip's echo for the last " +
+                      std::to_string(reach * 1e6) + " us");
   }
-  json margins = json::object(), warnings = json::array();
   const std::pair<const char*, const Window*> wins[] = {
       {"input", &win_in}, {"reflected", &win_R}, {"transmitted", &win_T}};
   for (const auto& [name, win] : wins) {
@@ -177,6 +183,7 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
                    {"next_arrival_s", next},
                    {"window_margin_s", margins},
                    {"warnings", warnings},
+                   {"notes", notes},
                    {"fft_length", n_fft},
                    {"window_samples", n}};
   return w;

@@ -115,6 +115,8 @@ void check_interface(double spec, const bpm::Traces& ref) {
 
   EXPECT_TRUE(waves.diagnostics["window_margin_s"]["input_s"].get<double>() >= 0.0);
   EXPECT_TRUE(waves.diagnostics["window_margin_s"]["reflected_s"].get<double>() >= 0.0);
+  EXPECT_TRUE(waves.diagnostics["window_margin_s"]["transmitted_s"].get<double>() >= 0.0);
+  EXPECT_TRUE(waves.diagnostics["warnings"].empty());
   EXPECT_NEAR(KT / K, 1.0, 0.03);
   EXPECT_NEAR(KR / K, 1.0, 0.03);
   EXPECT_LT(energy, 0.01);  // at every frequency of the band

@@ -19,7 +19,8 @@
 // two spectra is their full delay.
 // The next arrival at each section is computed from the same travel times
 // (the reflection's return to the bottom section, the reflection's echo off
-// the rigid bottom strip, the top echo); a window reaching it is reported.
+// the rigid bottom strip); a window reaching it is a warning. The weak echo
+// of the absorbing top strip inside the transmitted window is a note.
 #pragma once
 #include <complex>
 #include <string>
