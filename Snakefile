@@ -22,7 +22,7 @@ study_params.check_consistency(config)
 REPO = workflow.basedir
 RESULTS = f"results/{config['name']}"
 BIN = os.path.join(REPO, config["bin_dir"])
-CASES = list(config["packings"])
+CASES = study_params.enabled_cases(config)  # packings with enabled: false are skipped
 FREQS = [study_params.frequency_label(f) for f in config["waves"]["frequencies_Hz"]]
 
 wildcard_constraints:
@@ -31,6 +31,7 @@ wildcard_constraints:
 
 include: "pipeline/rules/packing.smk"
 include: "pipeline/rules/waves.smk"
+include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
 
@@ -38,3 +39,4 @@ rule all:
     input:
         f"{RESULTS}/results.sqlite",
         f"{RESULTS}/figures/wave_speed_vs_frequency.png",
+        resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table

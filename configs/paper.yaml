@@ -27,9 +27,28 @@ packings:
     kind: hexagonal
     ks_over_kn: 0.4
     rho_ball_kg_m3: 2977.0
+  # The unorganised BPM (Table 1). Its absorbing top needs a measured c_p: a calibration
+  # run at resolution.calibration_frequency_Hz absorbs with the guesses below, and its
+  # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
+  bpm:
+    kind: bpm
+    # Off until `packing` accepts kind "bpm" (the genesis is being written); then set true.
+    enabled: false
+    ks_over_kn: 0.4
+    rho_ball_kg_m3: 3150.0
+    radius_min_m: 0.0005
+    radius_max_m: 0.00083
+    porosity: 0.143
+    isotropic_stress_Pa: 1.0e+5
+    bond_gap_m: 1.0e-5
+    floater_contacts: 3
+    equilibrium_ratio: 1.0e-3
+    seed: 1
+    c_p_guess_m_s: 4191.0
+    c_s_guess_m_s: 2560.0
 
 waves:
-  frequencies_Hz: [5000, 10000, 20000, 40000]
+  frequencies_Hz: [5000, 10000, 20000, 30000, 40000, 80000, 120000, 150000, 200000]
   amplitude_m_s: 8.8e-3
   shift_periods: 1.5
   dt_s: 5.0e-8
@@ -39,3 +58,8 @@ waves:
   record_every: 2
   speed_sections: [1, 3]
   reference_section: 0
+
+resolution:
+  calibration_frequency_Hz: 20000
+  loss_threshold: 0.05
+  figure_frequency_Hz: 10000

@@ -20,10 +20,42 @@ def frequency_from_label(config, label):
     raise KeyError(f"waves.frequencies_Hz has no frequency labelled {label!r}")
 
 
+# Keys of a kind "bpm" packing that go to `packing` as they are (kernels/include/bpm/genesis.hpp).
+BPM_GENESIS_KEYS = ("radius_min_m", "radius_max_m", "porosity", "isotropic_stress_Pa",
+                    "bond_gap_m", "floater_contacts", "equilibrium_ratio", "seed")
+
+
+def enabled_cases(config):
+    """Packing case names the study runs: every packing whose `enabled` is not false."""
+    return [case for case, pack in config["packings"].items() if pack.get("enabled", True)]
+
+
+def is_bpm(config, case):
+    return config["packings"][case]["kind"] == "bpm"
+
+
 def packing_params(config, case):
     spec = config["specimen"]
     pack = config["packings"][case]
     kn = spec["kn_N_per_m"]
+    if pack["kind"] == "bpm":
+        missing = [k for k in BPM_GENESIS_KEYS if k not in pack]
+        if missing:
+            raise ValueError(f"packings.{case}: kind bpm needs {', '.join(missing)}")
+        params = {
+            "kind": "bpm",
+            "width_m": spec["width_m"],
+            "height_m": spec["height_m"],
+            "kn_N_per_m": kn,
+            "ks_N_per_m": kn * pack["ks_over_kn"],
+            "rho_ball_kg_m3": pack["rho_ball_kg_m3"],
+            "friction": spec["friction"],
+            "bond_normal_strength_N": spec["bond_normal_strength_N"],
+            "bond_shear_strength_N": spec["bond_shear_strength_N"],
+            "strip_depth_m": spec["strip_depth_m"],
+        }
+        params.update({k: pack[k] for k in BPM_GENESIS_KEYS})
+        return params
     return {
         "kind": pack["kind"],
         "width_m": spec["width_m"],
@@ -86,9 +118,14 @@ def inject_params(static, packing_report):
     whole wavelet pass the top section once (2 t0 + factor * transit time).
     """
     pack = static["packing"]
-    c_p = float(packing_report["c_p_analytic_m_s"])
-    _, c_s = analytic_speeds_m_s(pack["kind"], pack["kn_N_per_m"], pack["ks_N_per_m"],
-                                 pack["rho_ball_kg_m3"])
+    if "absorb_cp_m_s" in packing_report:
+        # Speeds measured in an earlier pass (the BPM's calibration run, calibration_speeds).
+        c_p = float(packing_report["absorb_cp_m_s"])
+        c_s = float(packing_report["absorb_cs_m_s"])
+    else:
+        c_p = float(packing_report["c_p_analytic_m_s"])
+        _, c_s = analytic_speeds_m_s(pack["kind"], pack["kn_N_per_m"], pack["ks_N_per_m"],
+                                     pack["rho_ball_kg_m3"])
     f = static["frequency_Hz"]
     duration_s = (2 * static["shift_periods"] / f
                   + static["duration_height_factor"] * static["height_m"] / c_p)
@@ -103,6 +140,39 @@ def inject_params(static, packing_report):
         "absorb_cp_m_s": c_p,
         "absorb_cs_m_s": c_s,
         "record_every": static["record_every"],
+    }
+
+
+def calibration_static_params(config, case):
+    """The BPM's calibration injection: one frequency, absorbing with the first-guess speeds."""
+    pack = config["packings"][case]
+    static = inject_static_params(config, case, config["resolution"]["calibration_frequency_Hz"])
+    guess = {"absorb_cp_m_s": pack["c_p_guess_m_s"], "absorb_cs_m_s": pack["c_s_guess_m_s"]}
+    return static, guess
+
+
+def calibration_speeds(config, case, calibration_waves):
+    """Absorbing speeds of every study run of a measured packing, from its calibration run.
+
+    c_p is the mid-model cross-correlation speed of the calibration run. A P-wave test
+    cannot measure c_s, so c_s keeps the first guess's ratio c_s/c_p.
+    """
+    pack = config["packings"][case]
+    c_p = float(calibration_waves["speed_xcorr_m_s"])
+    if not 0.2 * pack["c_p_guess_m_s"] < c_p < 5.0 * pack["c_p_guess_m_s"]:
+        raise ValueError(f"{case}: calibration c_p = {c_p} m/s is implausible "
+                         f"(first guess {pack['c_p_guess_m_s']} m/s)")
+    return {
+        "absorb_cp_m_s": c_p,
+        "absorb_cs_m_s": c_p * pack["c_s_guess_m_s"] / pack["c_p_guess_m_s"],
+        "c_p_guess_m_s": pack["c_p_guess_m_s"],
+        "c_s_guess_m_s": pack["c_s_guess_m_s"],
+        "calibration_frequency_Hz": config["resolution"]["calibration_frequency_Hz"],
+        "source": "c_p: speed_xcorr_m_s of the calibration run; c_s: c_p x (c_s/c_p of the guess)",
+        "metrics": [
+            {"name": "c_p_calibrated", "value": c_p, "unit": "m/s"},
+            {"name": "c_p_guess", "value": pack["c_p_guess_m_s"], "unit": "m/s"},
+        ],
     }
 
 
@@ -132,5 +202,12 @@ def check_consistency(config):
                                  f"({len(sections)} sections)")
     if w["speed_sections"][0] == w["speed_sections"][1]:
         raise ValueError("waves.speed_sections must name two different sections")
+    for case, pack in config["packings"].items():
+        if pack["kind"] == "bpm":
+            for key in BPM_GENESIS_KEYS + ("c_p_guess_m_s", "c_s_guess_m_s"):
+                if key not in pack:
+                    raise ValueError(f"packings.{case}.{key} is required for kind bpm")
+    if not enabled_cases(config):
+        raise ValueError("packings: every packing is disabled (enabled: false)")
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")

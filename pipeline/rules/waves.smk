@@ -7,7 +7,9 @@ rule inject:
     input:
         exe=os.path.join(BIN, "dynamic-inject"),
         state=f"{RESULTS}/packing/{{case}}/state.bin",
-        report=f"{RESULTS}/packing/{{case}}/report.json",
+        # absorbing speeds: the lattice's packing report (analytic c_p), or the BPM's
+        # calibration run (speeds_file, resolution.smk)
+        report=lambda w: speeds_file(w.case),
     output:
         traces=f"{RESULTS}/inject/{{case}}/{{freq}}/traces.bin",
         summary=f"{RESULTS}/inject/{{case}}/{{freq}}/summary.json",

@@ -102,10 +102,92 @@ properties:
         required: [kind, ks_over_kn, rho_ball_kg_m3]
         properties:
           kind:
-            description: Lattice of the organised packing.
+            description: >
+              Lattice of an organised packing, or "bpm" for the unorganised
+              bonded-particle model built by the Potyondy & Cundall genesis.
             type: string
-            enum: [rectangular, hexagonal]
+            enum: [rectangular, hexagonal, bpm]
             default: hexagonal
+          enabled:
+            description: >
+              Whether the study runs this packing. Set false to keep a packing in
+              the config without running it (an override cannot remove a packing).
+            type: boolean
+            default: true
+          radius_min_m:
+            description: "kind bpm: smallest disk radius (radii uniform in [min, max])."
+            unit: m
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.01
+            default: 0.0005
+          radius_max_m:
+            description: "kind bpm: largest disk radius."
+            unit: m
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.01
+            default: 0.00083
+          porosity:
+            description: "kind bpm: target porosity 1 - (sum of disk areas) / (W H); sets N."
+            unit: "1"
+            type: number
+            minimum: 0.0931
+            maximum: 0.5
+            default: 0.143
+          isotropic_stress_Pa:
+            description: "kind bpm: isotropic stress installed before bonding (genesis step 2)."
+            unit: Pa
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1.0e+9
+            default: 1.0e+5
+          bond_gap_m:
+            description: "kind bpm: pairs whose gap is below this get a contact bond."
+            unit: m
+            type: number
+            minimum: 0
+            maximum: 0.01
+            default: 1.0e-5
+          floater_contacts:
+            description: "kind bpm: a ball with fewer ball-ball contacts than this is a floater."
+            unit: "1"
+            type: integer
+            minimum: 0
+            maximum: 6
+            default: 3
+          equilibrium_ratio:
+            description: "kind bpm: mean unbalanced / mean contact force that ends a genesis stage."
+            unit: "1"
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.1
+            default: 1.0e-3
+          seed:
+            description: "kind bpm: seed of the random placement."
+            unit: "1"
+            type: integer
+            minimum: 0
+            maximum: 9007199254740992
+            default: 1
+          c_p_guess_m_s:
+            description: >
+              kind bpm: first-guess P speed of the absorbing top in the calibration run;
+              the calibration's measured c_p then absorbs in every study run.
+            unit: m/s
+            type: number
+            minimum: 100
+            maximum: 20000
+            default: 4191.0
+          c_s_guess_m_s:
+            description: >
+              kind bpm: first-guess S speed of the calibration run; study runs keep
+              its ratio to c_p (a P-wave test does not measure c_s).
+            unit: m/s
+            type: number
+            minimum: 50
+            maximum: 20000
+            default: 2560.0
           ks_over_kn:
             description: Shear contact stiffness as a fraction of kn_N_per_m.
             unit: "1"
@@ -121,6 +203,40 @@ properties:
             maximum: 30000
             default: 2977.0
 
+  resolution:
+    description: >
+      The resolution study (Sect. 2.10-2.13): how many particles per wavelength
+      each packing needs (pipeline/rules/resolution.smk).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      calibration_frequency_Hz:
+        description: >
+          Ricker frequency of the calibration run that measures c_p of a kind bpm
+          packing before its study runs.
+        unit: Hz
+        type: number
+        minimum: 100
+        maximum: 1.0e+6
+        default: 20000
+      loss_threshold:
+        description: >
+          Relative peak-amplitude loss between the reference and the last section
+          at which lambda/d is reported (the paper's 5 %).
+        unit: "1"
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.05
+      figure_frequency_Hz:
+        description: Ricker frequency drawn in Fig. 11 (velocity, displacement, |FFT|).
+        unit: Hz
+        type: number
+        minimum: 100
+        maximum: 1.0e+6
+        default: 10000
+
   waves:
     description: Ricker-wavelet injection at the bottom strip and wave extraction.
     type: object
@@ -134,7 +250,7 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {type: number, minimum: 100, maximum: 1.0e+6}
-        default: [5000, 10000, 20000, 40000]
+        default: [5000, 10000, 20000, 30000, 40000, 80000, 120000, 150000, 200000]
       amplitude_m_s:
         description: Peak vertical velocity prescribed on the bottom strip.
         unit: m/s

@@ -38,13 +38,30 @@ def main():
     opts = options(sys.argv[1:])
     with open(opts["params"]) as handle:
         params = json.load(handle)
-    for field in REQUIRED[name]:
+    required = REQUIRED[name]
+    if name == "packing" and params.get("kind") == "bpm":
+        # genesis keys (kernels/include/bpm/genesis.hpp) instead of one radius
+        required = [f for f in required if f != "radius_m"] + [
+            "radius_min_m", "radius_max_m", "porosity", "isotropic_stress_Pa", "bond_gap_m",
+            "floater_contacts", "equilibrium_ratio", "seed"]
+    for field in required:
         if field not in params:
             sys.exit(f"error: params field '{field}' is missing")
     print(f"{name}: stub run", file=sys.stderr)
 
     if name == "packing":
         p = params
+        if p["kind"] == "bpm":
+            # no analytic speed: the pipeline measures it in a calibration run
+            r = 0.5 * (p["radius_min_m"] + p["radius_max_m"])
+            n = int((1 - p["porosity"]) * p["width_m"] * p["height_m"] / (math.pi * r * r))
+            with open(opts["out"], "w") as handle:
+                json.dump(p, handle)
+            write_json(opts["report"], {
+                "n_particles": n, "n_contacts": 2 * n, "porosity": p["porosity"],
+                "rho_continuum_kg_m3": 2700.0, "mean_radius_m": r,
+                "metrics": [{"name": "n_particles", "value": n, "unit": "1"}]})
+            return
         if p["kind"] == "rectangular":
             c_p = math.sqrt(4 * p["kn_N_per_m"] / (math.pi * p["rho_ball_kg_m3"]))
         else:
@@ -74,16 +91,19 @@ def main():
         # Slight dispersion so the figure has a visible trend.
         c_p = inject["absorb_cp_m_s"] * (1 - 0.01 * inject["frequency_Hz"] / 40000)
         sections = inject["sections_m"]
+        # Loss grows with frequency, so lambda/d at 5 % loss is defined.
+        loss = 0.05 * inject["frequency_Hz"] / 40000
         write_json(opts["out"], {
             "sections_m": sections,
             "arrival_peak_s": [s / c_p for s in sections],
             "arrival_xcorr_s": [s / c_p for s in sections],
             "peak_amplitude_m_s": [inject["amplitude_m_s"]] * len(sections),
-            "amplitude_ratio": [1.0] * len(sections),
+            "amplitude_ratio": [1.0 - loss * k / (len(sections) - 1)
+                                for k in range(len(sections))],
             "speed_peak_m_s": c_p, "speed_xcorr_m_s": c_p,
             "metrics": [{"name": "c_p_peak", "value": c_p, "unit": "m/s"},
                         {"name": "c_p_xcorr", "value": c_p * 1.001, "unit": "m/s"},
-                        {"name": "amplitude_loss_1_5", "value": 0.01, "unit": "1"}]})
+                        {"name": "amplitude_loss_1_5", "value": loss, "unit": "1"}]})
 
 
 if __name__ == "__main__":

@@ -4,12 +4,15 @@ import re
 import sqlite3
 
 import pytest
+import yaml
 
+import study_params
 from conftest import NOTHING_TO_DO, REPO, run_snakemake
 from stage_runner import param_hash
 
 QUICK = REPO / "configs" / "quick.yaml"
 REAL_BIN = REPO / "build" / "bin"
+QUICK_FREQS = yaml.safe_load(QUICK.read_text())["waves"]["frequencies_Hz"]
 
 
 def planned_jobs(dry_run_output):
@@ -19,18 +22,20 @@ def planned_jobs(dry_run_output):
             if m[1] != "total"}
 
 
-def check_study(workdir, n_cases=3, n_freqs=2):
+def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
     results = workdir / "results" / "quick"
     con = sqlite3.connect(results / "results.sqlite")
     stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
-    assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs}
+    # plus one "resolution" summary per packing (resolution.smk)
+    assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
+                      "resolution": n_cases}
     assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
     speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
     assert speeds == n_cases * n_freqs
     figure = results / "figures" / "wave_speed_vs_frequency.png"
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
-    run_dir = results / "inject" / "hexa_kn_2.5ks" / "10kHz"
+    run_dir = results / "inject" / "hexa_kn_2.5ks" / study_params.frequency_label(QUICK_FREQS[0])
     run = json.loads((run_dir / "run.json").read_text())
     assert run["params"] == json.loads((run_dir / "params.json").read_text())
     assert run["param_hash"] == param_hash(run["params"])
@@ -50,8 +55,10 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
     # Changing an extraction setting must re-run only extraction and what depends on it.
     changed = write_yaml("changed.yaml", {"waves": {"speed_sections": [1, 2]}})
     plan = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK, stub, changed)
-    assert planned_jobs(plan.stdout) == {"all": 1, "database": 1, "extract": 6,
-                                         "figure_wave_speed_vs_frequency": 1}
+    assert planned_jobs(plan.stdout) == {"all": 1, "database": 1, "extract": 3 * len(QUICK_FREQS),
+                                         "figure_wave_speed_vs_frequency": 1,
+                                         "resolution_summary": 3, "resolution_tables": 1,
+                                         "resolution_figure": 5}
 
     # A specimen change re-runs everything downstream of the packings.
     taller = write_yaml("taller.yaml", {"specimen": {"height_m": 0.25}})

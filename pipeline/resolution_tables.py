@@ -1,0 +1,311 @@
+#!/usr/bin/python3
+"""Resolution study (Resende et al. 2010, Sect. 2.10-2.13): per-packing summary and tables.
+
+Two commands:
+
+  resolution_tables.py --params P summary --report R --inject I1 I2 .. --waves W1 W2 .. --out S
+      One packing: mean mid-model c_p over the frequencies, its dispersion from the lowest
+      to the highest frequency, the relative peak-amplitude loss between the reference and
+      the last section against lambda/d, and lambda/d at the loss threshold (5 %) by
+      interpolation. Writes a JSON whose "metrics" list goes into run.json (stage
+      "resolution") and the results database, like the executables' results.
+
+  resolution_tables.py tables --results results/<name> --out-dir results/<name>/tables
+      Table 1 regenerated from the packings' report.json, and the c_p / lambda/d table
+      beside the paper's values; Markdown, CSV and JSON each.
+
+Definitions (also in the JSON output):
+  c_p(f)      = speed_xcorr_m_s of waves.json: cross-correlation delay between the two
+                speed_sections (mid-model, 180 -> 420 mm in the paper study);
+  c_p_mean    = mean of c_p(f) over the study's frequencies;
+  dispersion  = c_p(f_max) / c_p(f_min) - 1;
+  loss(f)     = 1 - peak amplitude at the last section / peak at the reference section;
+  d           = 2 x mean radius (packing report), lambda = c_p_mean / f;
+  lambda/d at the threshold: scanning from the longest wavelength down, the first
+                frequency whose loss exceeds the threshold and the one before it are
+                interpolated linearly in (log lambda/d, loss).
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from stage_runner import write_json_atomic  # noqa: E402
+
+# Paper values (Resende et al. 2010, Table 1 and Sect. 2.11-2.13; reference NOTES.md 1 and 4).
+PAPER = {
+    "bpm": {"label": "BPM (unorganised)", "c_p_m_s": 4191.0, "lambda_over_d_5pct": 82.0,
+            "n_particles": 34773, "porosity": 0.143, "radius_mm": "0.50-0.83",
+            "rho_ball_kg_m3": 3150.0},
+    "rectangular": {"label": "Rectangular", "c_p_m_s": 4819.0, "lambda_over_d_5pct": 24.0,
+                    "porosity": 0.215, "radius_mm": "0.665", "rho_ball_kg_m3": 3438.0},
+    "hexa_kn_ks": {"label": "Hexa kn=ks", "c_p_m_s": 6279.0, "lambda_over_d_5pct": 31.0,
+                   "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0},
+    "hexa_kn_2.5ks": {"label": "Hexa kn=2.5ks", "c_p_m_s": 5750.0, "lambda_over_d_5pct": 42.0,
+                      "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0},
+}
+
+
+def paper_key(kind, ks_over_kn):
+    """Which of the paper's four packings a config packing is (None if it is none of them)."""
+    if kind == "bpm":
+        return "bpm"
+    if kind == "rectangular":
+        return "rectangular"
+    if kind == "hexagonal" and math.isclose(ks_over_kn, 1.0):
+        return "hexa_kn_ks"
+    if kind == "hexagonal" and math.isclose(ks_over_kn, 0.4):
+        return "hexa_kn_2.5ks"
+    return None
+
+
+def read_json(path):
+    with open(path) as handle:
+        return json.load(handle)
+
+
+def segment_speeds(waves):
+    """Speed between consecutive sections; waves.json has it, else from the xcorr arrivals."""
+    if "segment_speeds_m_s" in waves:
+        return list(waves["segment_speeds_m_s"])
+    h, t = waves["sections_m"], waves["arrival_xcorr_s"]
+    return [(h[k + 1] - h[k]) / (t[k + 1] - t[k]) for k in range(len(h) - 1)]
+
+
+def threshold_crossing(lambda_over_d, loss, threshold):
+    """lambda/d at which the loss reaches `threshold`, and how it was found.
+
+    Points are taken from the longest wavelength down; the first one whose loss exceeds
+    the threshold and its predecessor are interpolated linearly in (log lambda/d, loss).
+    Returns (value, status); value is NaN when the threshold is not bracketed.
+    """
+    points = sorted(zip(lambda_over_d, loss), reverse=True)
+    for k, (x, y) in enumerate(points):
+        if y > threshold:
+            if k == 0:
+                return float("nan"), "above threshold at the longest wavelength"
+            x0, y0 = points[k - 1]
+            w = (threshold - y0) / (y - y0)
+            return math.exp(math.log(x0) + w * (math.log(x) - math.log(x0))), "interpolated"
+    return float("nan"), "below threshold at every wavelength"
+
+
+def summarise(params, report, injects, waves_list):
+    """Per-packing summary of one packing's runs (see the module docstring)."""
+    runs = []
+    for inject, waves in zip(injects, waves_list):
+        runs.append({
+            "frequency_Hz": float(inject["frequency_Hz"]),
+            "absorb_cp_m_s": float(inject["absorb_cp_m_s"]),
+            "c_p_xcorr_m_s": float(waves["speed_xcorr_m_s"]),
+            "c_p_peak_m_s": float(waves["speed_peak_m_s"]),
+            "loss": 1.0 - float(waves["amplitude_ratio"][-1]),
+            "segment_speeds_m_s": segment_speeds(waves),
+            "peak_amplitude_m_s": list(waves["peak_amplitude_m_s"]),
+            "sections_m": list(waves["sections_m"]),
+        })
+    runs.sort(key=lambda r: r["frequency_Hz"])
+    c_p = [r["c_p_xcorr_m_s"] for r in runs]
+    c_p_mean = sum(c_p) / len(c_p)
+    c_p_mean_peak = sum(r["c_p_peak_m_s"] for r in runs) / len(runs)
+    d = 2.0 * float(report["mean_radius_m"])
+    for r in runs:
+        r["lambda_over_d"] = c_p_mean / r["frequency_Hz"] / d
+    threshold = params["loss_threshold"]
+    lod, status = threshold_crossing([r["lambda_over_d"] for r in runs],
+                                     [r["loss"] for r in runs], threshold)
+    dispersion = c_p[-1] / c_p[0] - 1.0
+    analytic = report.get("c_p_analytic_m_s")
+    c_ref = float(analytic) if analytic is not None else params.get("c_p_paper_m_s")
+    summary = {
+        "case": params["case"],
+        "kind": params["kind"],
+        "runs": runs,
+        "mean_diameter_m": d,
+        "c_p_mean_m_s": c_p_mean,
+        "c_p_mean_peak_m_s": c_p_mean_peak,
+        "c_p_reference_m_s": c_ref,
+        "c_p_reference_is": "analytic" if analytic is not None else "paper",
+        "dispersion": dispersion,
+        "dispersion_frequencies_Hz": [runs[0]["frequency_Hz"], runs[-1]["frequency_Hz"]],
+        "loss_threshold": threshold,
+        "lambda_over_d_at_threshold": lod,
+        "lambda_over_d_status": status,
+        "c_p_paper_m_s": params.get("c_p_paper_m_s"),
+        "lambda_over_d_paper": params.get("lambda_over_d_paper"),
+        "definitions": __doc__.split("Definitions (also in the JSON output):", 1)[1].strip(),
+    }
+    metrics = [
+        ("c_p_mean", c_p_mean, "m/s"),
+        ("c_p_mean_peak", c_p_mean_peak, "m/s"),
+        ("c_p_reference", c_ref, "m/s"),
+        ("c_p_deviation", c_p_mean / c_ref - 1.0 if c_ref else None, "1"),
+        ("c_p_absorb", runs[0]["absorb_cp_m_s"], "m/s"),
+        ("dispersion_fmin_fmax", dispersion, "1"),
+        ("dispersion_f_min", runs[0]["frequency_Hz"], "Hz"),
+        ("dispersion_f_max", runs[-1]["frequency_Hz"], "Hz"),
+        ("mean_diameter", d, "m"),
+        ("loss_threshold", threshold, "1"),
+        ("lambda_over_d_5pct", lod, "1"),
+        ("loss_max", max(r["loss"] for r in runs), "1"),
+        ("c_p_paper", params.get("c_p_paper_m_s"), "m/s"),
+        ("lambda_over_d_paper", params.get("lambda_over_d_paper"), "1"),
+    ]
+    if summary["lambda_over_d_paper"] and not math.isnan(lod):
+        metrics.append(("lambda_over_d_vs_paper", lod / summary["lambda_over_d_paper"] - 1, "1"))
+    # NaN is not JSON: a value that could not be determined is left out of the metrics.
+    summary["metrics"] = [{"name": n, "value": v, "unit": u} for n, v, u in metrics
+                          if v is not None and not (isinstance(v, float) and math.isnan(v))]
+    if math.isnan(lod):
+        summary["lambda_over_d_at_threshold"] = None
+    return summary
+
+
+def fmt(value, digits=0, percent=False):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "–"
+    if percent:
+        return f"{100 * value:+.2f} %"
+    return f"{value:.{digits}f}"
+
+
+def write_table(out_dir, stem, columns, rows, note):
+    """rows: list of dicts keyed by column; writes stem.md, stem.csv, stem.json."""
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, stem + ".csv"), "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=[c for c, _ in columns])
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: row["raw"].get(c) for c, _ in columns})
+    write_json_atomic(os.path.join(out_dir, stem + ".json"),
+                      {"note": note, "rows": [row["raw"] for row in rows]})
+    lines = [note, "", "| " + " | ".join(h for _, h in columns) + " |",
+             "|" + "---|" * len(columns)]
+    for row in rows:
+        lines.append("| " + " | ".join(str(row["text"].get(c, "")) for c, _ in columns) + " |")
+    with open(os.path.join(out_dir, stem + ".md"), "w") as handle:
+        handle.write("\n".join(lines) + "\n")
+
+
+def tables(results_dir, out_dir):
+    reports = {os.path.basename(os.path.dirname(p)): read_json(p)
+               for p in sorted(glob.glob(os.path.join(results_dir, "packing", "*", "report.json")))}
+    packing_params = {case: read_json(os.path.join(results_dir, "packing", case, "params.json"))
+                      for case in reports}
+    summaries = {os.path.basename(os.path.dirname(p)): read_json(p)
+                 for p in sorted(glob.glob(os.path.join(results_dir, "resolution", "*",
+                                                       "summary.json")))}
+    if not reports:
+        raise SystemExit(f"error: {results_dir} holds no packing reports")
+
+    # Table 1: the packings as built.
+    columns = [("case", "packing"), ("n_particles", "N"), ("paper_n_particles", "N paper"),
+               ("radius_mm", "radius (mm)"), ("paper_radius_mm", "radius paper (mm)"),
+               ("kn_N_per_m", "kn (N/m)"), ("ks_N_per_m", "ks (N/m)"),
+               ("rho_ball_kg_m3", "ρ_ball (kg/m³)"), ("porosity", "porosity"),
+               ("paper_porosity", "porosity paper"), ("rho_continuum_kg_m3", "ρ_continuum (kg/m³)"),
+               ("coordination_number", "bonds per disk"), ("n_contacts", "contacts")]
+    rows = []
+    for case, rep in reports.items():
+        p = packing_params[case]
+        key = paper_key(p["kind"], p["ks_N_per_m"] / p["kn_N_per_m"])
+        paper = PAPER.get(key, {})
+        hist = rep.get("radius_histogram")
+        if hist:
+            radius = f"{1e3 * hist['min_m']:.3f}–{1e3 * hist['max_m']:.3f} (mean {1e3 * rep['mean_radius_m']:.3f})"
+        else:
+            radius = f"{1e3 * rep['mean_radius_m']:.3f}"
+        porosity = rep.get("porosity_vessel", rep.get("porosity"))
+        raw = {"case": case, "n_particles": rep.get("n_particles"),
+               "paper_n_particles": paper.get("n_particles"),
+               "radius_mm": radius, "paper_radius_mm": paper.get("radius_mm"),
+               "kn_N_per_m": p["kn_N_per_m"], "ks_N_per_m": p["ks_N_per_m"],
+               "rho_ball_kg_m3": p["rho_ball_kg_m3"], "porosity": porosity,
+               "paper_porosity": paper.get("porosity"),
+               "rho_continuum_kg_m3": rep.get("rho_continuum_kg_m3"),
+               "coordination_number": rep.get("coordination_number"),
+               "n_contacts": rep.get("n_contacts")}
+        text = dict(raw)
+        text.update({"kn_N_per_m": f"{p['kn_N_per_m']:.3g}", "ks_N_per_m": f"{p['ks_N_per_m']:.3g}",
+                     "rho_ball_kg_m3": fmt(p["rho_ball_kg_m3"]),
+                     "porosity": fmt(100 * porosity, 2) + " %" if porosity is not None else "–",
+                     "paper_porosity": fmt(100 * paper["porosity"], 2) + " %" if paper else "–",
+                     "paper_n_particles": paper.get("n_particles", "–"),
+                     "rho_continuum_kg_m3": fmt(rep.get("rho_continuum_kg_m3"), 1),
+                     "coordination_number": fmt(rep.get("coordination_number"), 2)})
+        rows.append({"raw": raw, "text": text})
+    write_table(out_dir, "table1_packings", columns, rows,
+                "Table 1 regenerated from results/<name>/packing/*/report.json. Porosity: "
+                "1 − (sum of disk areas) / (bounding box area) for the lattices (their edges "
+                "add void beyond the infinite lattice's value), / (vessel area W H) for the "
+                "BPM; ρ_continuum: the lattice's infinite-packing value, or mass / box area.")
+
+    # c_p and lambda/d at the loss threshold beside the paper.
+    columns = [("case", "packing"), ("c_p_mean_m_s", "c_p mean (m/s)"),
+               ("c_p_reference_m_s", "c_p reference (m/s)"), ("c_p_reference_is", "reference"),
+               ("c_p_deviation", "c_p vs reference"), ("c_p_paper_m_s", "c_p paper (m/s)"),
+               ("dispersion", "dispersion f_min→f_max"), ("dispersion_band_kHz", "band (kHz)"),
+               ("lambda_over_d_at_threshold", "λ/d at threshold"),
+               ("lambda_over_d_paper", "λ/d paper (5 %)"), ("lambda_over_d_vs_paper", "vs paper")]
+    rows = []
+    for case, s in summaries.items():
+        lod, lod_paper = s["lambda_over_d_at_threshold"], s.get("lambda_over_d_paper")
+        dev = s["c_p_mean_m_s"] / s["c_p_reference_m_s"] - 1 if s["c_p_reference_m_s"] else None
+        vs = lod / lod_paper - 1 if (lod is not None and lod_paper) else None
+        band = "–".join(f"{f / 1000:g}" for f in s["dispersion_frequencies_Hz"])
+        raw = {"case": case, "c_p_mean_m_s": s["c_p_mean_m_s"],
+               "c_p_reference_m_s": s["c_p_reference_m_s"],
+               "c_p_reference_is": s["c_p_reference_is"], "c_p_deviation": dev,
+               "c_p_paper_m_s": s.get("c_p_paper_m_s"), "dispersion": s["dispersion"],
+               "dispersion_band_kHz": band, "loss_threshold": s["loss_threshold"],
+               "lambda_over_d_at_threshold": lod,
+               "lambda_over_d_status": s["lambda_over_d_status"],
+               "lambda_over_d_paper": lod_paper, "lambda_over_d_vs_paper": vs}
+        text = {"case": case, "c_p_mean_m_s": fmt(s["c_p_mean_m_s"]),
+                "c_p_reference_m_s": fmt(s["c_p_reference_m_s"]),
+                "c_p_reference_is": s["c_p_reference_is"], "c_p_deviation": fmt(dev, percent=True),
+                "c_p_paper_m_s": fmt(s.get("c_p_paper_m_s")),
+                "dispersion": fmt(s["dispersion"], percent=True), "dispersion_band_kHz": band,
+                "lambda_over_d_at_threshold": fmt(lod, 1) if lod is not None
+                else s["lambda_over_d_status"],
+                "lambda_over_d_paper": fmt(lod_paper), "lambda_over_d_vs_paper": fmt(vs, percent=True)}
+        rows.append({"raw": raw, "text": text})
+    threshold = next(iter(summaries.values()))["loss_threshold"] if summaries else 0.05
+    write_table(out_dir, "resolution", columns, rows,
+                f"Mid-model c_p averaged over the study's frequencies; λ/d at {100 * threshold:g} % "
+                "peak-amplitude loss between the reference and the last section (λ = c_p mean / f, "
+                "d = 2 × mean radius). Paper: Resende et al. (2010), Sect. 2.11–2.13.")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--params", help="summary: resolved parameters (JSON)")
+    sub = parser.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("summary", help="one packing's summary")
+    s.add_argument("--report", required=True)
+    s.add_argument("--inject", nargs="+", required=True, help="inject params.json per frequency")
+    s.add_argument("--waves", nargs="+", required=True, help="waves.json per frequency, same order")
+    s.add_argument("--out", required=True)
+    t = sub.add_parser("tables", help="Table 1 and the c_p / lambda/d table")
+    t.add_argument("--results", required=True)
+    t.add_argument("--out-dir", required=True)
+    args = parser.parse_args(argv)
+    if args.command == "summary":
+        if not args.params:
+            parser.error("summary needs --params")
+        if len(args.inject) != len(args.waves):
+            parser.error("--inject and --waves need one file per frequency each")
+        summary = summarise(read_json(args.params), read_json(args.report),
+                            [read_json(p) for p in args.inject],
+                            [read_json(p) for p in args.waves])
+        write_json_atomic(args.out, summary)
+    else:
+        tables(args.results, args.out_dir)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,148 @@
+"""The resolution study (issue 4): summary maths, the BPM's calibration wiring, and the
+quick study end to end with the real build, asserting the paper's ordering:
+organised packings within 1.5 % of their analytic speed, and (once `packing` builds the
+BPM) the BPM needing the most particles per wavelength."""
+import json
+import math
+import sqlite3
+import subprocess
+
+import pytest
+import yaml
+
+import resolution_tables
+import study_params
+from conftest import REPO, run_snakemake
+
+QUICK = REPO / "configs" / "quick.yaml"
+REAL_BIN = REPO / "build" / "bin"
+ORGANISED_TOLERANCE = 0.015  # issue 4: organised packings within 1.5 % of analytic
+
+
+def test_threshold_crossing_interpolates_in_log_lambda():
+    # loss 0 at lambda/d 100, 10 % at 25: 5 % lies at the geometric mean, 50.
+    value, status = resolution_tables.threshold_crossing([100.0, 25.0], [0.0, 0.10], 0.05)
+    assert status == "interpolated"
+    assert value == pytest.approx(50.0)
+
+
+def test_threshold_crossing_takes_the_first_crossing_from_long_wavelengths():
+    # a noisy dip below the threshold at short wavelengths must not move the answer
+    lod = [200.0, 100.0, 50.0, 25.0, 12.0]
+    loss = [0.00, 0.02, 0.08, 0.03, 0.20]
+    value, _ = resolution_tables.threshold_crossing(lod, loss, 0.05)
+    assert 50.0 < value < 100.0
+
+
+@pytest.mark.parametrize("loss, status", [([0.06, 0.2], "above threshold at the longest wavelength"),
+                                          ([0.0, 0.01], "below threshold at every wavelength")])
+def test_threshold_crossing_not_bracketed_is_nan(loss, status):
+    value, why = resolution_tables.threshold_crossing([100.0, 10.0], loss, 0.05)
+    assert math.isnan(value) and why == status
+
+
+def test_summary_of_a_synthetic_packing():
+    sections = [0.0, 0.1, 0.2]
+    injects, waves = [], []
+    for f, c, loss in ((1e4, 5000.0, 0.0), (2e4, 5050.0, 0.10)):
+        injects.append({"frequency_Hz": f, "absorb_cp_m_s": 5000.0})
+        waves.append({"speed_xcorr_m_s": c, "speed_peak_m_s": c, "sections_m": sections,
+                      "arrival_xcorr_s": [s / c for s in sections],
+                      "peak_amplitude_m_s": [1.0, 1.0 - loss / 2, 1.0 - loss],
+                      "amplitude_ratio": [1.0, 1.0 - loss / 2, 1.0 - loss]})
+    params = {"case": "x", "kind": "hexagonal", "loss_threshold": 0.05,
+              "c_p_paper_m_s": 5000.0, "lambda_over_d_paper": 42.0}
+    s = resolution_tables.summarise(params, {"mean_radius_m": 0.001, "c_p_analytic_m_s": 5000.0},
+                                    injects, waves)
+    metrics = {m["name"]: m["value"] for m in s["metrics"]}
+    assert metrics["c_p_mean"] == pytest.approx(5025.0)
+    assert metrics["dispersion_fmin_fmax"] == pytest.approx(0.01)
+    # lambda/d = 5025 / f / 0.002: 251.25 at 10 kHz, 125.6 at 20 kHz; 5 % halfway in log
+    assert metrics["lambda_over_d_5pct"] == pytest.approx(math.sqrt(251.25 * 125.625))
+    assert s["runs"][0]["segment_speeds_m_s"] == pytest.approx([5000.0, 5000.0])
+
+
+def bpm_enabled():
+    return {"packings": {"bpm": {"enabled": True}}}
+
+
+def test_bpm_calibration_feeds_every_bpm_run(tmp_path, stub_bin, write_yaml):
+    """With stand-in executables: the BPM's study runs absorb with its calibration c_p."""
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin)})
+    small = write_yaml("small.yaml", {"waves": {"frequencies_Hz": [20000, 80000]}})
+    bpm = write_yaml("bpm.yaml", bpm_enabled())
+    run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, stub, small, bpm)
+    results = tmp_path / "results" / "quick"
+    speeds = json.loads((results / "calibration" / "bpm" / "speeds.json").read_text())
+    measured = json.loads((results / "calibration" / "bpm" / "waves" / "waves.json").read_text())
+    assert speeds["absorb_cp_m_s"] == measured["speed_xcorr_m_s"]
+    for freq in ("20kHz", "80kHz"):
+        p = json.loads((results / "inject" / "bpm" / freq / "params.json").read_text())
+        assert p["absorb_cp_m_s"] == speeds["absorb_cp_m_s"]
+    con = sqlite3.connect(results / "results.sqlite")
+    stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
+    assert stages["resolution"] == 4
+    assert stages["calibration_inject"] == stages["calibration_waves"] == 1
+    names = {n for (n,) in con.execute(
+        "SELECT DISTINCT name FROM metrics JOIN runs USING (run_id) WHERE stage='resolution'")}
+    assert {"c_p_mean", "dispersion_fmin_fmax", "lambda_over_d_5pct"} <= names
+    table = json.loads((results / "tables" / "resolution.json").read_text())
+    assert {row["case"] for row in table["rows"]} == {"bpm", "rectangular", "hexa_kn_ks",
+                                                      "hexa_kn_2.5ks"}
+    for name in ("fig11_ricker", "fig12_velocity_along_model", "fig13_velocity_change",
+                 "fig14_amplitude_decay", "fig15_amplitude_loss"):
+        assert (results / "figures" / f"{name}.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def packing_builds_bpm(binary):
+    """Whether `packing` knows kind "bpm" (asked with an incomplete parameter file: cheap)."""
+    probe = REPO / "build" / ".bpm_probe.json"
+    probe.write_text('{"kind": "bpm"}')
+    try:
+        out = subprocess.run([str(binary), "--params", str(probe), "--out", "/dev/null",
+                              "--report", "/dev/null"], capture_output=True, text=True,
+                             timeout=60)
+    finally:
+        probe.unlink()
+    return "not one of" not in out.stderr
+
+
+@pytest.mark.skipif(not (REAL_BIN / "packing").exists(),
+                    reason="build/bin is absent: build the C++ executables first "
+                           "(pipeline/bootstrap.sh)")
+def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path, write_yaml):
+    extra = []
+    with_bpm = packing_builds_bpm(REAL_BIN / "packing")
+    if with_bpm:
+        extra.append(write_yaml("bpm.yaml", bpm_enabled()))
+    run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, *extra, timeout=1200)
+    con = sqlite3.connect(tmp_path / "results" / "quick" / "results.sqlite")
+    assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
+    metrics = {}
+    for case, name, value in con.execute(
+            "SELECT case_name, name, value FROM metrics JOIN runs USING (run_id) "
+            "WHERE stage = 'resolution'"):
+        metrics.setdefault(case, {})[name] = value
+    config = yaml.safe_load(QUICK.read_text())
+    expected = {"rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"} | ({"bpm"} if with_bpm else set())
+    assert set(metrics) == expected
+    report = []
+    for case in sorted(expected - {"bpm"}):
+        m = metrics[case]
+        report.append(f"{case}: c_p {m['c_p_mean']:.0f} vs analytic {m['c_p_reference']:.0f} "
+                      f"({100 * m['c_p_deviation']:+.2f} %), lambda/d "
+                      f"{m.get('lambda_over_d_5pct', float('nan')):.1f}")
+        assert abs(m["c_p_deviation"]) < ORGANISED_TOLERANCE, "\n".join(report)
+        # the quick frequencies are chosen so that the 5 % loss is bracketed
+        assert "lambda_over_d_5pct" in m, "\n".join(report)
+    if with_bpm:
+        organised = max(metrics[c]["lambda_over_d_5pct"] for c in expected - {"bpm"})
+        bpm = metrics["bpm"].get("lambda_over_d_5pct")
+        # NaN (not in the metrics) only if the BPM loses > 5 % even at the longest wavelength
+        summary = json.loads((tmp_path / "results" / "quick" / "resolution" / "bpm" /
+                              "summary.json").read_text())
+        if bpm is None:
+            assert summary["lambda_over_d_status"] == "above threshold at the longest wavelength"
+        else:
+            assert bpm > organised, f"BPM lambda/d {bpm:.1f} <= organised {organised:.1f}"
+    assert config["name"] == "quick"
