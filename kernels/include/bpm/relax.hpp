@@ -1,0 +1,43 @@
+// Dynamic relaxation to static equilibrium (Resende et al. 2010, Sect. 2.8;
+// PFC2D): local damping plus density scaling with the timestep set to 1.
+//
+// Density scaling gives every ball the mass m_i = dt^2 sum_c (kn + ks) (and
+// the matching inertia), which makes dt = 1 its critical timestep. Contacts
+// that form while relaxing add stiffness, so the masses are re-derived every
+// `check_every` steps.
+//
+// Criterion: the run is in static equilibrium when the mean force ratio
+//   R = mean_i |F_unbalanced,i| / mean_c |F_contact,c|
+// (over the balls not held by a boundary, and over all contacts) falls below
+// `ratio`, 1e-4 by default, at a check. PFC's usual "ratio" limit is 1e-5 to
+// 1e-3 depending on the test; 1e-4 leaves a relative error of the boundary
+// displacements well below 0.1 % in the uniaxial test (test_uniaxial.cpp).
+#pragma once
+#include <string>
+
+#include "bpm/stepper.hpp"
+
+namespace bpm {
+
+struct RelaxSettings {
+  double ratio = 1e-4;      // 1, equilibrium when the mean force ratio is below it
+  double damping = 0.7;     // PFC local damping alpha
+  long max_steps = 200000;  // a run that does not converge stops here (converged = false)
+  long min_steps = 0;       // steps taken before the first check
+  long check_every = 200;   // steps between checks of the ratio
+};
+
+struct RelaxResult {
+  long steps = 0;
+  double ratio = 0.0;
+  bool converged = false;
+};
+
+// Static settings for a Stepper: dt = 1, damping, no dt refusal.
+StepSettings static_step_settings(double damping = 0.7);
+
+// Relaxes the stepper's model in place. The stepper must use
+// static_step_settings(); density scaling is applied here.
+RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label = "relax");
+
+}  // namespace bpm

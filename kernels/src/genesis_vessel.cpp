@@ -1,0 +1,134 @@
+#include "genesis_vessel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bpm/neighbours.hpp"
+#include "bpm/state.hpp"
+
+namespace bpm::detail {
+
+void Vessel::rebuild() {
+  double r_min = kInf;
+  for (double ri : r) r_min = std::min(r_min, ri);
+  // A fifth of the smallest radius: rebuilt when motion plus growth eats half.
+  skin_ = 0.2 * r_min;
+  Particles p;  // find_pairs reads positions and radii only
+  p.x = x;
+  p.y = y;
+  p.radius = r;
+  const auto pairs = find_pairs(p, skin_);
+  pi_.resize(pairs.size());
+  pj_.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    pi_[k] = pairs[k].first;
+    pj_[k] = pairs[k].second;
+  }
+  x_ref_ = x;
+  y_ref_ = y;
+  r_ref_ = r;
+  stale_ = false;
+}
+
+void Vessel::maybe_rebuild() {
+  if (stale_ || x_ref_.size() != x.size()) return rebuild();
+  // A pair can close by both displacements plus both radius growths.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
+    worst = std::max(worst, std::sqrt(dx * dx + dy * dy) + std::abs(r[i] - r_ref_[i]));
+  }
+  if (2.0 * worst > 0.5 * skin_) rebuild();
+}
+
+void Vessel::step(double alpha) {
+  maybe_rebuild();
+  const std::size_t n = x.size();
+  std::fill(fx.begin(), fx.end(), 0.0);
+  std::fill(fy.begin(), fy.end(), 0.0);
+  double csum = 0.0;
+  std::size_t ccount = 0;
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const auto i = pi_[k], j = pj_[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double u = r[i] + r[j] - d;
+    if (u <= 0.0 || d == 0.0) continue;
+    const double f = kn * u / d;  // magnitude kn*u along the unit normal
+    fx[i] -= f * dx; fy[i] -= f * dy;
+    fx[j] += f * dx; fy[j] += f * dy;
+    csum += kn * u;
+    ++ccount;
+  }
+  wall_ = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ul = r[i] - x[i], ur = x[i] + r[i] - width;
+    const double ub = r[i] - y[i], ut = y[i] + r[i] - height;
+    if (ul > 0.0) { fx[i] += kn * ul; wall_[0] += kn * ul; csum += kn * ul; ++ccount; }
+    if (ur > 0.0) { fx[i] -= kn * ur; wall_[1] += kn * ur; csum += kn * ur; ++ccount; }
+    if (ub > 0.0) { fy[i] += kn * ub; wall_[2] += kn * ub; csum += kn * ub; ++ccount; }
+    if (ut > 0.0) { fy[i] -= kn * ut; wall_[3] += kn * ut; csum += kn * ut; ++ccount; }
+  }
+  // central differences with dt = 1 and m = 8 kn (see the header)
+  const double inv_m = 1.0 / (8.0 * kn);
+  double usum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    usum += std::sqrt(fx[i] * fx[i] + fy[i] * fy[i]);
+    const double gx = fx[i] - alpha * std::abs(fx[i]) * std::copysign(1.0, vx[i]);
+    const double gy = fy[i] - alpha * std::abs(fy[i]) * std::copysign(1.0, vy[i]);
+    vx[i] += gx * inv_m;
+    vy[i] += gy * inv_m;
+    x[i] += vx[i];
+    y[i] += vy[i];
+  }
+  contact_sum_ = csum;
+  contact_count_ = ccount;
+  unbalanced_sum_ = usum;
+  ++steps;
+}
+
+double Vessel::mean_force_ratio() const {
+  if (contact_count_ == 0 || contact_sum_ == 0.0) return 0.0;
+  return (unbalanced_sum_ / static_cast<double>(x.size())) /
+         (contact_sum_ / static_cast<double>(contact_count_));
+}
+
+long Vessel::cycle(long max_steps, double tol, double alpha, const char* label) {
+  Progress progress(label, max_steps);
+  long k = 0;
+  while (k < max_steps) {
+    step(alpha);
+    ++k;
+    progress.update(k, static_cast<double>(k));
+    if (k % 50 == 0 && mean_force_ratio() < tol) break;
+  }
+  return k;
+}
+
+std::vector<int> Vessel::contact_counts() const {
+  std::vector<int> c(x.size(), 0);
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const auto i = pi_[k], j = pj_[k];
+    if (r[i] + r[j] - std::hypot(x[j] - x[i], y[j] - y[i]) > 0.0) {
+      ++c[i];
+      ++c[j];
+    }
+  }
+  return c;
+}
+
+std::vector<double> Vessel::neighbour_gaps(std::uint32_t i) const {
+  // Search the cells around i directly: the Verlet list holds only near pairs.
+  std::vector<double> g;
+  const double reach = 4.0 * r[i];
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (j == i) continue;
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    if (std::abs(dx) > reach || std::abs(dy) > reach) continue;
+    g.push_back(std::hypot(dx, dy) - r[i] - r[j]);
+  }
+  std::sort(g.begin(), g.end());
+  return g;
+}
+
+}  // namespace bpm::detail

@@ -1,0 +1,60 @@
+#include "bpm/relax.hpp"
+
+#include <algorithm>
+
+#include "bpm/progress.hpp"
+
+namespace bpm {
+
+namespace {
+// Density scaling with a margin: masses for a timestep 1.25 dt, so that a
+// ball may gain 50 % more contact stiffness before the next rescaling. A ball
+// without contacts would keep its physical mass, and the first contact it
+// made would blow it away at dt = 1; it gets the mass of one rock contact.
+void scale_for_static(Model& m, double dt) {
+  const double margin = 1.25 * dt;
+  auto& p = m.particles;
+  // scale_densities leaves a ball without contacts alone: mark them first
+  std::fill(p.inv_mass.begin(), p.inv_mass.end(), -1.0);
+  scale_densities(m, margin);
+  const double k = std::visit([](const auto& l) { return l.max_normal_stiffness() + l.max_shear_stiffness(); },
+                              m.laws.at(0));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] >= 0.0) continue;  // scaled already
+    p.inv_mass[i] = 1.0 / (k * margin * margin);
+    p.inv_inertia[i] = 1.0 / (k * p.radius[i] * p.radius[i] * margin * margin);
+  }
+}
+}  // namespace
+
+StepSettings static_step_settings(double damping) {
+  StepSettings s{.dt = 1.0};
+  s.local_damping = damping;
+  s.refuse_unstable_dt = false;  // density scaling makes dt = 1 stable
+  s.check_every = 1000;
+  return s;
+}
+
+RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) {
+  RelaxResult out;
+  s.set_damping(r.damping);
+  s.measure_forces(true);
+  scale_for_static(s.model(), s.dt());
+  Progress progress(label, r.max_steps);
+  while (out.steps < r.max_steps) {
+    s.step();
+    ++out.steps;
+    progress.update(out.steps, static_cast<double>(out.steps));
+    if (out.steps < r.min_steps || out.steps % r.check_every != 0) continue;
+    out.ratio = s.mean_force_ratio();
+    if (out.ratio < r.ratio) {
+      out.converged = true;
+      break;
+    }
+    scale_for_static(s.model(), s.dt());  // new contacts add stiffness
+  }
+  if (!out.converged) out.ratio = s.mean_force_ratio();
+  return out;
+}
+
+}  // namespace bpm

@@ -1,0 +1,94 @@
+// Genesis of the BPM on a small vessel: bad input, determinism, packing sanity.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "bpm/genesis.hpp"
+#include "bpm/io.hpp"
+
+namespace {
+
+bpm::json small_params() {
+  return {{"kind", "bpm"}, {"width_m", 0.012}, {"height_m", 0.02}, {"radius_min_m", 0.5e-3},
+          {"radius_max_m", 0.83e-3}, {"porosity", 0.143}, {"rho_ball_kg_m3", 3150.0},
+          {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10}, {"friction", 0.5},
+          {"bond_normal_strength_N", 1e30}, {"bond_shear_strength_N", 1e30},
+          {"isotropic_stress_Pa", 1e5}, {"bond_gap_m", 1e-9}, {"floater_contacts", 3},
+          {"strip_depth_m", 1e-3}, {"equilibrium_ratio", 1e-4}, {"seed", 7}};
+}
+
+std::string error_of(const bpm::json& j) {
+  try {
+    bpm::GenesisParams::from_json(j);
+  } catch (const bpm::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST(Genesis, RefusesImpossiblePorosity) {
+  auto j = small_params();
+  j["porosity"] = 0.05;  // below the densest packing of disks
+  const auto e = error_of(j);
+  EXPECT_NE(e.find("porosity"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.05"), std::string::npos) << e;
+}
+
+TEST(Genesis, RefusesEmptyRadiusRange) {
+  auto j = small_params();
+  j["radius_min_m"] = 0.9e-3;
+  const auto e = error_of(j);
+  EXPECT_NE(e.find("radius range is empty"), std::string::npos) << e;
+  EXPECT_NE(e.find("radius_max_m"), std::string::npos) << e;
+}
+
+TEST(Genesis, RefusesVesselSmallerThanADisk) {
+  auto j = small_params();
+  j["width_m"] = 1.0e-3;  // narrower than the largest disk (1.66 mm)
+  const auto e = error_of(j);
+  EXPECT_NE(e.find("width_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+}
+
+TEST(Genesis, ParticleCountFollowsPorosity) {
+  const auto p = bpm::GenesisParams::from_json(small_params());
+  // (1 - n) W H / (pi <r^2>), <r^2> = (a^2 + ab + b^2) / 3
+  const double r2 = (0.25e-6 + 0.5e-3 * 0.83e-3 + 0.83e-3 * 0.83e-3) / 3.0;
+  EXPECT_NEAR(static_cast<double>(p.particle_count()),
+              0.857 * 0.012 * 0.02 / (bpm::kPi * r2), 1.0);
+}
+
+TEST(Genesis, SmallVesselIsDeterministicAndBonded) {
+  const auto p = bpm::GenesisParams::from_json(small_params());
+  bpm::GenesisLog log;
+  const auto a = bpm::build_bpm(p, &log);
+  const auto b = bpm::build_bpm(p);
+  const std::string fa = ::testing::TempDir() + "genesis_a.bin";
+  const std::string fb = ::testing::TempDir() + "genesis_b.bin";
+  bpm::save_state(fa, a);
+  bpm::save_state(fb, b);
+  EXPECT_EQ(slurp(fa), slurp(fb)) << "same seed, different state files";
+  auto j = small_params();
+  j["seed"] = 8;
+  const auto c = bpm::build_bpm(bpm::GenesisParams::from_json(j));
+  EXPECT_NE(a.particles.x, c.particles.x);
+  const auto r = bpm::bpm_packing_report(a, log);
+  EXPECT_EQ(r["n_particles"].get<std::size_t>(), p.particle_count());
+  EXPECT_GT(r["coordination_number"].get<double>(), 3.0);
+  EXPECT_LT(r["porosity"].get<double>(), 0.25);
+  for (const char* g : {"bottom", "top", "left", "right"}) EXPECT_GT(a.members(g).size(), 0u) << g;
+  // the released specimen carries no net stress
+  const auto s = bpm::average_stress(a);
+  EXPECT_LT(std::abs(s[0]) + std::abs(s[1]), 0.1 * p.isotropic_stress);
+  std::remove(fa.c_str());
+  std::remove(fb.c_str());
+}
