@@ -1,0 +1,52 @@
+// compress: static compression tests of a specimen, one mode per table entry.
+//   compress --params p.json --state in.bin --out-dir DIR
+// writes DIR/result.json (curve and "metrics") and DIR/state.bin (the loaded state).
+#include <array>
+#include <filesystem>
+#include <functional>
+
+#include "app_main.hpp"
+#include "bpm/io.hpp"
+#include "bpm/uniaxial.hpp"
+
+namespace {
+
+struct Mode {
+  const char* name;
+  std::function<bpm::json(bpm::Model&, const bpm::json&)> run;
+};
+
+// The table of modes; a new test adds a row here.
+const std::array<Mode, 1> kModes = {{
+    {"uniaxial", [](bpm::Model& m, const bpm::json& j) {
+       return bpm::run_uniaxial(m, bpm::UniaxialParams::from_json(j));
+     }},
+}};
+
+const Mode& find_mode(const std::string& name) {
+  std::string known;
+  for (const auto& m : kModes) {
+    if (name == m.name) return m;
+    known += (known.empty() ? "" : ", ") + std::string(m.name);
+  }
+  throw bpm::InputError("parameter 'mode' = \"" + name + "\" is not one of " + known);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Static compression test of a specimen (modes: uniaxial).", "compress"};
+  std::string params, state, out_dir;
+  app.add_option("--params", params, "parameters (JSON), with 'mode'")->required();
+  app.add_option("--state", state, "specimen state file (BPMSTATE)")->required();
+  app.add_option("--out-dir", out_dir, "directory for result.json and state.bin")->required();
+  return bpm::app_main(app, argc, argv, [&] {
+    const auto j = bpm::read_json_file(params);
+    const Mode& mode = find_mode(bpm::require_string(j, "mode"));
+    auto model = bpm::load_state(state);
+    std::filesystem::create_directories(out_dir);
+    const auto result = mode.run(model, j);
+    bpm::save_state(out_dir + "/state.bin", model);
+    bpm::write_json_atomically(out_dir + "/result.json", result);
+  });
+}

@@ -1,0 +1,135 @@
+#include "bpm/uniaxial.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "bpm/boundary.hpp"
+
+namespace bpm {
+
+UniaxialParams UniaxialParams::from_json(const json& j) {
+  reject_unknown_keys(j, {"mode", "stresses_Pa", "equilibrium_ratio", "damping",
+                          "max_steps_per_increment"},
+                      "compress (uniaxial)");
+  UniaxialParams p;
+  p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
+  for (std::size_t k = 1; k < p.stresses.size(); ++k)
+    if (!(p.stresses[k] > p.stresses[k - 1]))
+      throw InputError("parameter 'stresses_Pa' must increase: entry " + std::to_string(k) +
+                       " = " + std::to_string(p.stresses[k]) + " Pa is not above the one before");
+  p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
+  p.relax.damping = require_number(j, "damping", 0.0, 0.99);
+  p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
+  return p;
+}
+
+namespace {
+
+struct StripMeans {
+  double top_y, bottom_y, left_x, right_x;
+};
+
+double mean_of(const std::vector<double>& v, const std::vector<std::uint32_t>& idx) {
+  double s = 0.0;
+  for (auto i : idx) s += v[i];
+  return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
+}
+
+// lateral strip balls that are not also in the top or bottom strip
+std::vector<std::uint32_t> lateral_only(const Model& m, const std::string& side) {
+  const GroupMask tb = m.groups.bit("top") | m.groups.bit("bottom");
+  std::vector<std::uint32_t> out;
+  for (auto i : m.members(side))
+    if (!(m.particles.groups[i] & tb)) out.push_back(i);
+  return out;
+}
+
+}  // namespace
+
+json run_uniaxial(Model& m, const UniaxialParams& p) {
+  const auto& pt = m.particles;
+  const Box b0 = bounding_box(pt);
+  const auto top = m.members("top"), bottom = m.members("bottom");
+  const auto left = lateral_only(m, "left"), right = lateral_only(m, "right");
+  if (left.empty() || right.empty())
+    throw InputError("uniaxial test: the lateral strips hold no ball outside the top and bottom strips");
+  auto means = [&] {
+    return StripMeans{mean_of(pt.y, top), mean_of(pt.y, bottom), mean_of(pt.x, left),
+                      mean_of(pt.x, right)};
+  };
+  const StripMeans m0 = means();
+  const double bf_top = strip_bf_depth(m, "top", b0.width());
+  double two_r_top = 0.0;
+  for (auto i : top) two_r_top += 2.0 * pt.radius[i] * kThickness;
+
+  json curve = json::array();
+  double prev_sigma = 0.0, prev_eps = 0.0;
+  std::vector<double> tangent, secant, nu;
+  long total_steps = 0;
+  for (std::size_t k = 0; k < p.stresses.size(); ++k) {
+    const double sigma = p.stresses[k];
+    BoundaryCondition bot{.group = "bottom", .fixed = kDofX | kDofY | kDofRot};
+    BoundaryCondition tp{.group = "top", .fixed = kDofX | kDofRot};
+    tp.stress_y = -sigma;  // downward
+    tp.bf_depth = bf_top;
+    Stepper s(m, static_step_settings(p.relax.damping), build_boundaries(m, {bot, tp}));
+    const RelaxResult r = relax(s, p.relax, "uniaxial " + std::to_string(sigma / 1e6) + " MPa");
+    total_steps += r.steps;
+    const StripMeans now = means();
+    const double eps_y = -((now.top_y - m0.top_y) - (now.bottom_y - m0.bottom_y)) / b0.height();
+    const double eps_x = ((now.right_x - m0.right_x) - (now.left_x - m0.left_x)) / b0.width();
+    // the stress the ball forces actually apply over the width
+    const double applied = bf_top * sigma * two_r_top / (b0.width() * kThickness);
+    json row = {{"stress_Pa", sigma}, {"applied_stress_Pa", applied}, {"strain_y", eps_y},
+                {"strain_x", eps_x}, {"steps", r.steps}, {"mean_force_ratio", r.ratio},
+                {"converged", r.converged}};
+    if (eps_y != 0.0 && sigma > 0.0) {
+      row["secant_E_Pa"] = sigma / eps_y;
+      row["nu"] = eps_x / eps_y;
+      secant.push_back(sigma / eps_y);
+      nu.push_back(eps_x / eps_y);
+    }
+    if (k > 0 || sigma > 0.0) {
+      if (eps_y != prev_eps) {
+        row["tangent_E_Pa"] = (sigma - prev_sigma) / (eps_y - prev_eps);
+        tangent.push_back((sigma - prev_sigma) / (eps_y - prev_eps));
+      }
+    }
+    curve.push_back(row);
+    prev_sigma = sigma;
+    prev_eps = eps_y;
+  }
+  auto stats = [](const std::vector<double>& v) {
+    double s = 0.0, q = 0.0;
+    for (double x : v) s += x;
+    const double mean = v.empty() ? 0.0 : s / v.size();
+    for (double x : v) q += (x - mean) * (x - mean);
+    return std::pair{mean, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : 0.0};
+  };
+  const auto [e_t, e_t_sd] = stats(tangent);
+  const auto [e_s, e_s_sd] = stats(secant);
+  const auto [nu_m, nu_sd] = stats(nu);
+  json out = {{"mode", "uniaxial"},
+              {"curve", curve},
+              {"height_m", b0.height()},
+              {"width_m", b0.width()},
+              {"bf_depth_top", bf_top},
+              {"n_top", top.size()},
+              {"total_steps", total_steps},
+              {"E_tangent_mean_Pa", e_t},
+              {"E_tangent_sd_Pa", e_t_sd},
+              {"E_secant_mean_Pa", e_s},
+              {"nu_mean", nu_m},
+              {"nu_sd", nu_sd}};
+  out["metrics"] = json::array({
+      {{"name", "E_tangent_mean"}, {"value", e_t}, {"unit", "Pa"}},
+      {{"name", "E_tangent_sd"}, {"value", e_t_sd}, {"unit", "Pa"}},
+      {{"name", "E_secant_mean"}, {"value", e_s}, {"unit", "Pa"}},
+      {{"name", "E_secant_sd"}, {"value", e_s_sd}, {"unit", "Pa"}},
+      {{"name", "poisson_ratio"}, {"value", nu_m}, {"unit", "1"}},
+      {{"name", "uniaxial_steps"}, {"value", total_steps}, {"unit", "1"}},
+  });
+  return out;
+}
+
+}  // namespace bpm
