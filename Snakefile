@@ -32,6 +32,7 @@ wildcard_constraints:
 include: "pipeline/rules/packing.smk"
 include: "pipeline/rules/waves.smk"
 include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
+include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
 
@@ -40,3 +41,4 @@ rule all:
         f"{RESULTS}/results.sqlite",
         f"{RESULTS}/figures/wave_speed_vs_frequency.png",
         resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table
+        rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled

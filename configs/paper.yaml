@@ -40,12 +40,21 @@ packings:
     radius_max_m: 0.00083
     porosity: 0.143
     isotropic_stress_Pa: 1.0e+5
-    bond_gap_m: 1.0e-5
+    # Gap bonds carry the tension kn * gap from the start: 1 nm is half the
+    # typical overlap at the isotropic stress (u0 = 2 r sigma0 / kn = 2 nm).
+    bond_gap_m: 1.0e-9
     floater_contacts: 3
-    equilibrium_ratio: 1.0e-3
+    equilibrium_ratio: 1.0e-4
     seed: 1
     c_p_guess_m_s: 4191.0
     c_s_guess_m_s: 2560.0
+
+# Uniaxial compression of the BPM (Sect. 2.3, Fig. 4).
+uniaxial:
+  stresses_Pa: [1.0e+7, 2.0e+7, 4.0e+7, 6.0e+7, 8.0e+7, 1.0e+8, 1.2e+8]
+  equilibrium_ratio: 1.0e-4
+  damping: 0.7
+  max_steps_per_increment: 100000
 
 waves:
   frequencies_Hz: [5000, 10000, 20000, 30000, 40000, 80000, 120000, 150000, 200000]

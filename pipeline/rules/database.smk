@@ -4,6 +4,7 @@ def all_run_files(wildcards=None):
     runs = expand(f"{RESULTS}/packing/{{case}}/run.json", case=CASES)
     for stage in ("inject", "waves"):
         runs += expand(f"{RESULTS}/{stage}/{{case}}/{{freq}}/run.json", case=CASES, freq=FREQS)
+    runs += rock_run_files()  # uniaxial tests of the BPM (rock.smk)
     return runs + resolution_run_files()  # summaries and calibration runs (resolution.smk)
 
 rule database:

@@ -237,6 +237,43 @@ properties:
         maximum: 1.0e+6
         default: 10000
 
+  uniaxial:
+    description: >
+      Uniaxial compression of every kind bpm packing (Sect. 2.3, Fig. 4;
+      pipeline/rules/rock.smk, executable compress, mode uniaxial).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      stresses_Pa:
+        description: Vertical stresses applied in turn on the top strip (increasing).
+        unit: Pa
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10}
+        default: [1.0e+7, 2.0e+7, 4.0e+7, 6.0e+7, 8.0e+7, 1.0e+8, 1.2e+8]
+      equilibrium_ratio:
+        description: Mean unbalanced / mean contact force that ends each increment's relaxation.
+        unit: "1"
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 1.0e-4
+      damping:
+        description: PFC local damping of the relaxation.
+        unit: "1"
+        type: number
+        minimum: 0
+        maximum: 0.99
+        default: 0.7
+      max_steps_per_increment:
+        description: Relaxation steps after which an increment stops unconverged.
+        unit: "1"
+        type: integer
+        minimum: 100
+        maximum: 100000000
+        default: 100000
+
   waves:
     description: Ricker-wavelet injection at the bottom strip and wave extraction.
     type: object
