@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <vector>
 
 #include "bpm/stepper.hpp"
@@ -28,6 +29,10 @@ struct CollisionCase {
   double u1, u2;              // m/s, speeds of approach along the line
   double gap_steps;           // initial gap in steps of approach (its fraction sets the phase)
 };
+
+// gtest prints the parameter into the test's name (and ctest's): the name
+// only, not the bytes of the struct, which hold a pointer.
+void PrintTo(const CollisionCase& c, std::ostream* os) { *os << c.name; }
 
 struct CollisionResult {
   double duration;       // s, from the interpolated zero crossings of the overlap

@@ -8,6 +8,7 @@
 // the 1e-12 relative tolerances.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -28,6 +29,17 @@ struct LatticeCase {
   int coordination;  // contacts of an interior ball
   double kn, ks, rho, r;
 };
+
+std::string case_name(const LatticeCase& c) {
+  std::ostringstream s;
+  s << c.kind << "_kn" << c.kn << "_ks" << c.ks;
+  std::string n = s.str();
+  for (auto& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+// gtest prints the parameter into the test's name: a readable one.
+void PrintTo(const LatticeCase& c, std::ostream* os) { *os << case_name(c); }
 
 // A lattice of about 12 x 12 balls and the index of a ball in its middle.
 Model small_lattice(const LatticeCase& c) {
@@ -78,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
         // ks = 3 kn: sqrt(I/(6 ks r^2)) = sqrt(m/(12 ks)) is below
         // sqrt(m/(6 (kn+ks))), so the rotational limit governs
         LatticeCase{"hexagonal", 6, 1e10, 3e10, 2500.0, 1.0e-3},
-        LatticeCase{"rectangular", 4, 3e10, 1.2e10, 2500.0, 1.0e-3}));
+        LatticeCase{"rectangular", 4, 3e10, 1.2e10, 2500.0, 1.0e-3}),
+    [](const ::testing::TestParamInfo<LatticeCase>& info) { return case_name(info.param); });
 
 // The paper's dt = 5e-8 s sits just under the critical step of its
 // hexagonal packing (NOTES Sect. 6).

@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ struct SpeedCase {
   double width, height;        // m
   double dt;                   // s
 };
+
+// gtest prints the parameter into the test's name: the name, not the bytes.
+void PrintTo(const SpeedCase& c, std::ostream* os) { *os << c.name; }
 
 // The long-wave speed, from the formula (not from the library).
 double analytic_cp(const SpeedCase& c) {
