@@ -8,7 +8,10 @@ specimen:
   height_m: 0.2
 
 waves:
-  frequencies_Hz: [10000, 20000]
+  # Same disks as the paper, a third of the path (146 mm from section 1 to 5): the 5 % loss
+  # then falls at shorter wavelengths, so the frequencies reach higher (lambda/d from
+  # 180-240 at 20 kHz down to 12-16 at 300 kHz) to bracket it for every packing.
+  frequencies_Hz: [20000, 40000, 80000, 160000, 200000, 300000]
   # The paper's sections scaled by one third, so the speed is still measured
   # between sections 1 and 3 well away from both boundaries.
   sections_m: [0.004, 0.06, 0.10, 0.14, 0.15]

@@ -63,6 +63,15 @@ def paper_key(kind, ks_over_kn):
     return None
 
 
+ORDER = ["bpm", "rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"]
+
+
+def ordered(mapping):
+    """The paper's packing order first, then any other case by name."""
+    rank = {c: k for k, c in enumerate(ORDER)}
+    return dict(sorted(mapping.items(), key=lambda kv: (rank.get(kv[0], len(ORDER)), kv[0])))
+
+
 def read_json(path):
     with open(path) as handle:
         return json.load(handle)
@@ -192,13 +201,13 @@ def write_table(out_dir, stem, columns, rows, note):
 
 
 def tables(results_dir, out_dir):
-    reports = {os.path.basename(os.path.dirname(p)): read_json(p)
-               for p in sorted(glob.glob(os.path.join(results_dir, "packing", "*", "report.json")))}
+    reports = ordered({os.path.basename(os.path.dirname(p)): read_json(p)
+                       for p in glob.glob(os.path.join(results_dir, "packing", "*", "report.json"))})
     packing_params = {case: read_json(os.path.join(results_dir, "packing", case, "params.json"))
                       for case in reports}
-    summaries = {os.path.basename(os.path.dirname(p)): read_json(p)
-                 for p in sorted(glob.glob(os.path.join(results_dir, "resolution", "*",
-                                                       "summary.json")))}
+    summaries = ordered({os.path.basename(os.path.dirname(p)): read_json(p)
+                         for p in glob.glob(os.path.join(results_dir, "resolution", "*",
+                                                         "summary.json"))})
     if not reports:
         raise SystemExit(f"error: {results_dir} holds no packing reports")
 
