@@ -183,7 +183,8 @@ void Stepper::compute_forces_and_advance_interior() {
   const auto n_chunks = static_cast<long>(chunk_begin_.size()) - 1;
   double* seam_force = seam_force_.data();
 
-#pragma omp parallel
+  // one chunk: no team (its barriers would only cost time)
+#pragma omp parallel if (n_chunks > 1)
   {
     flush_subnormals();
 #pragma omp for schedule(static)
