@@ -30,11 +30,11 @@ void scale_radii(Vessel& v, double factor) {
 
 // Step 2: a servo on the radii. Every step all radii are scaled by
 //   1 + g (sigma0 - sigma) / M,   M = kn / t,
-// where sigma is the mean wall stress and M the order of d sigma / d ln r of
-// a linear-contact assembly (Z phi kn / (pi t) with Z ~ 4). The gain g = 0.01
+// where sigma is the mean contact stress of the assembly (the wall stress
+// lags by a wave crossing of the vessel, which made the servo hunt) and M the order of d sigma / d ln r of
+// a linear-contact assembly (Z phi kn / (pi t) with Z ~ 4). The gain g = 0.5
 // and the cap of 1e-4 per step keep the servo slower than the assembly's
-// response, so it does not overshoot. Within the band of 10 % around sigma0
-// the radii are left alone so that the assembly can settle. It stops when sigma is within 10 % of
+// response, so it does not overshoot. It stops when sigma is within 10 % of
 // sigma0 (Potyondy & Cundall's tolerance) and the force ratio is below tol,
 // checked every 50 steps. Returns the product of all factors.
 double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alpha, long max_cycles,
@@ -46,19 +46,18 @@ double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alp
   for (; k < max_cycles; ++k) {
     v.step(alpha);
     progress.update(k, static_cast<double>(k));
-    const double s = v.mean_stress();
+    const double s = v.contact_stress();
     const bool within = std::abs(s - sigma0) <= 0.1 * sigma0;
     // 2000 steps (in all) in the dead band also end the stage: near jamming the
     // assembly creeps for far longer without its mean stress changing
     settled += within ? 1 : 0;
     if (k % 50 == 49 && within && (v.mean_force_ratio() < tol || settled > 2000)) break;
-    if (within) continue;  // a dead band: let the assembly settle
-    const double f = 1.0 + std::clamp(0.01 * (sigma0 - s) / modulus, -1e-4, 1e-4);
+    const double f = 1.0 + std::clamp(0.5 * (sigma0 - s) / modulus, -1e-4, 1e-4);
     scale_radii(v, f);
     scale *= f;
   }
   log.steps.push_back({{"stage", "isotropic_stress"}, {"cycles", k + 1}, {"radius_scale", scale},
-                       {"mean_stress_Pa", v.mean_stress()}, {"stress_xx_Pa", v.stress_xx()},
+                       {"mean_stress_Pa", v.mean_stress()}, {"contact_stress_Pa", v.contact_stress()}, {"stress_xx_Pa", v.stress_xx()},
                        {"stress_yy_Pa", v.stress_yy()},
                        {"mean_force_ratio", v.mean_force_ratio()}});
   return scale;

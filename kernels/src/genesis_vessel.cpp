@@ -46,7 +46,7 @@ void Vessel::step(double alpha) {
   const std::size_t n = x.size();
   std::fill(fx.begin(), fx.end(), 0.0);
   std::fill(fy.begin(), fy.end(), 0.0);
-  double csum = 0.0;
+  double csum = 0.0, vir = 0.0;
   std::size_t ccount = 0;
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const auto i = pi_[k], j = pj_[k];
@@ -58,16 +58,18 @@ void Vessel::step(double alpha) {
     fx[i] -= f * dx; fy[i] -= f * dy;
     fx[j] += f * dx; fy[j] += f * dy;
     csum += kn * u;
+    vir += kn * u * d;
     ++ccount;
   }
   wall_ = {0.0, 0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {
     const double ul = r[i] - x[i], ur = x[i] + r[i] - width;
     const double ub = r[i] - y[i], ut = y[i] + r[i] - height;
-    if (ul > 0.0) { fx[i] += kn * ul; wall_[0] += kn * ul; csum += kn * ul; ++ccount; }
-    if (ur > 0.0) { fx[i] -= kn * ur; wall_[1] += kn * ur; csum += kn * ur; ++ccount; }
-    if (ub > 0.0) { fy[i] += kn * ub; wall_[2] += kn * ub; csum += kn * ub; ++ccount; }
-    if (ut > 0.0) { fy[i] -= kn * ut; wall_[3] += kn * ut; csum += kn * ut; ++ccount; }
+    // a wall contact's branch is the ball centre to the wall, r - u
+    if (ul > 0.0) { fx[i] += kn * ul; wall_[0] += kn * ul; csum += kn * ul; vir += kn * ul * (r[i] - ul); ++ccount; }
+    if (ur > 0.0) { fx[i] -= kn * ur; wall_[1] += kn * ur; csum += kn * ur; vir += kn * ur * (r[i] - ur); ++ccount; }
+    if (ub > 0.0) { fy[i] += kn * ub; wall_[2] += kn * ub; csum += kn * ub; vir += kn * ub * (r[i] - ub); ++ccount; }
+    if (ut > 0.0) { fy[i] -= kn * ut; wall_[3] += kn * ut; csum += kn * ut; vir += kn * ut * (r[i] - ut); ++ccount; }
   }
   // central differences with dt = 1 and m = 8 kn (see the header)
   const double inv_m = 1.0 / (8.0 * kn);
@@ -82,6 +84,7 @@ void Vessel::step(double alpha) {
     y[i] += vy[i];
   }
   contact_sum_ = csum;
+  virial_ = vir;
   contact_count_ = ccount;
   unbalanced_sum_ = usum;
   ++steps;

@@ -34,6 +34,10 @@ struct Vessel {
   double stress_xx() const { return 0.5 * (wall_[0] + wall_[1]) / height; }
   double stress_yy() const { return 0.5 * (wall_[2] + wall_[3]) / width; }
   double mean_stress() const { return 0.5 * (stress_xx() + stress_yy()); }
+  // Mean stress of the whole assembly from its contacts (walls included),
+  // p = (1/2A) sum_c f_c . d_c, d the centre-to-contact-partner distance.
+  // Unlike the wall stress it carries no delay of a wave crossing the vessel.
+  double contact_stress() const { return 0.5 * virial_ / (width * height); }
   // Ball-ball contacts (overlap > 0) per ball.
   std::vector<int> contact_counts() const;
   // Gaps (m) from ball i to its candidate neighbours, ascending; walls not included.
@@ -50,7 +54,7 @@ struct Vessel {
   double skin_ = 0.0;
   bool stale_ = true;
   std::array<double, 4> wall_{};  // N: left, right, bottom, top
-  double contact_sum_ = 0.0, unbalanced_sum_ = 0.0;
+  double contact_sum_ = 0.0, unbalanced_sum_ = 0.0, virial_ = 0.0;
   std::size_t contact_count_ = 0;
 };
 
