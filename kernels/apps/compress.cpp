@@ -7,19 +7,23 @@
 
 #include "app_main.hpp"
 #include "bpm/io.hpp"
+#include "bpm/joint_compress.hpp"
 #include "bpm/uniaxial.hpp"
 
 namespace {
 
 struct Mode {
   const char* name;
-  std::function<bpm::json(bpm::Model&, const bpm::json&)> run;
+  std::function<bpm::json(bpm::Model&, const bpm::json&, const std::string& out_dir)> run;
 };
 
 // The table of modes; a new test adds a row here.
-const std::array<Mode, 1> kModes = {{
-    {"uniaxial", [](bpm::Model& m, const bpm::json& j) {
+const std::array<Mode, 2> kModes = {{
+    {"uniaxial", [](bpm::Model& m, const bpm::json& j, const std::string&) {
        return bpm::run_uniaxial(m, bpm::UniaxialParams::from_json(j));
+     }},
+    {"joint", [](bpm::Model& m, const bpm::json& j, const std::string& out_dir) {
+       return bpm::run_joint_compression(m, j, out_dir);
      }},
 }};
 
@@ -35,7 +39,7 @@ const Mode& find_mode(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Static compression test of a specimen (modes: uniaxial).", "compress"};
+  CLI::App app{"Static compression test of a specimen (modes: uniaxial, joint).", "compress"};
   std::string params, state, out_dir;
   app.add_option("--params", params, "parameters (JSON), with 'mode'")->required();
   app.add_option("--state", state, "specimen state file (BPMSTATE)")->required();
@@ -45,7 +49,7 @@ int main(int argc, char** argv) {
     const Mode& mode = find_mode(bpm::require_string(j, "mode"));
     auto model = bpm::load_state(state);
     std::filesystem::create_directories(out_dir);
-    const auto result = mode.run(model, j);
+    const auto result = mode.run(model, j, out_dir);
     bpm::save_state(out_dir + "/state.bin", model);
     bpm::write_json_atomically(out_dir + "/result.json", result);
   });

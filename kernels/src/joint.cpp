@@ -112,7 +112,11 @@ json cut_joint(Model& m, const JointParams& jp) {
   }
   m.laws.resize(1);
   m.laws.push_back(JointBilinearLaw{jp.law});
-  m.pair_rules.push_back({lower_wall, upper_wall, 1});
+  // open (unbonded) pairs already in the list across the joint switch law too
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)
+    if ((p.y[m.contacts.i[k]] < y_cut) != (p.y[m.contacts.j[k]] < y_cut)) m.contacts.law[k] = 1;
+  // every contact that forms across the joint is a joint contact, wall or not
+  m.pair_rules.push_back({lower, upper, 1});
   spatial_sort(m);
   // 4. report
   const Profile pr = wall_profiles(m, lower_wall, upper_wall);

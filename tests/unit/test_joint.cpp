@@ -43,13 +43,16 @@ TEST(Joint, NoContactOrBondJoinsTheHalves) {
   EXPECT_TRUE(std::holds_alternative<bpm::JointBilinearLaw>(m.laws[1]));
 }
 
-TEST(Joint, NewContactsAcrossTheWallsUseTheJointLaw) {
+TEST(Joint, NewContactsAcrossTheJointUseTheJointLaw) {
   auto m = small_lattice();
   bpm::cut_joint(m, bpm::JointParams::from_json(joint_params(), m));
   const auto lower = m.members("joint_lower"), upper = m.members("joint_upper");
   EXPECT_EQ(m.law_for_pair(lower.front(), upper.front()), 1);
   EXPECT_EQ(m.law_for_pair(upper.front(), lower.front()), 1);
   EXPECT_EQ(m.law_for_pair(lower.front(), lower.back()), 0);
+  // not only the walls: any two balls of opposite halves
+  const auto low_half = m.members("lower"), up_half = m.members("upper");
+  EXPECT_EQ(m.law_for_pair(low_half.front(), up_half.back()), 1);
 }
 
 TEST(Joint, BadParametersAreRefused) {

@@ -1,7 +1,7 @@
 // The rock joint (Resende et al. 2010, Sect. 2.5): balls are deleted in a
 // band at mid-height until no contact and no bond joins the two halves. The
-// balls of each half near the gap become the joint walls; a contact between
-// opposite walls uses the bilinear joint law (Fig. 8).
+// balls of each half near the gap become the joint walls; any contact that
+// forms between the two halves uses the bilinear joint law (Fig. 8).
 #pragma once
 #include "bpm/model.hpp"
 

@@ -1,0 +1,65 @@
+// Static normal compression of a rough joint in a small BPM (Resende et al.
+// 2010, Sect. 3.1, Fig. 9): the closure curve is hyperbolic, i.e. the
+// tangent stiffness grows with stress, and joint contacts are created.
+#include <gtest/gtest.h>
+
+#include "bpm/genesis.hpp"
+#include "bpm/joint.hpp"
+#include "bpm/joint_compress.hpp"
+
+namespace {
+
+bpm::Model small_rock() {
+  const bpm::json j = {{"kind", "bpm"}, {"width_m", 0.04}, {"height_m", 0.02},
+                       {"radius_min_m", 0.5e-3}, {"radius_max_m", 0.83e-3}, {"porosity", 0.143},
+                       {"rho_ball_kg_m3", 3150.0}, {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10},
+                       {"friction", 0.5}, {"bond_normal_strength_N", 1e30},
+                       {"bond_shear_strength_N", 1e30}, {"isotropic_stress_Pa", 1e5},
+                       {"bond_gap_m", 1e-9}, {"floater_contacts", 3}, {"strip_depth_m", 1e-3},
+                       {"equilibrium_ratio", 1e-4}, {"seed", 11}};
+  return bpm::build_bpm(bpm::GenesisParams::from_json(j));
+}
+
+bpm::json test_params() {
+  return {{"mode", "joint"},
+          {"joint", {{"height_fraction", 0.5}, {"band_half_width_m", 0.0},
+                     {"wall_gap_m", 1.33e-3}, {"d_ki", 0.01}, {"d_kf", 1.0},
+                     {"d_radius", 0.1}, {"friction", 0.5}}},
+          {"compression", {{"stress_min_Pa", 0.5e6}, {"stress_max_Pa", 120e6},
+                           {"n_increments", 8}, {"required_Pa", {1e6, 120e6}},
+                           {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 200000},
+                           {"damping", 0.7}}}};
+}
+
+}  // namespace
+
+TEST(JointCompression, ClosureIsHyperbolicAndContactsGrow) {
+  auto m = small_rock();
+  const std::string dir = ::testing::TempDir() + "/joint_compress";
+  const auto r = bpm::run_joint_compression(m, test_params(), dir);
+  const auto& pts = r["points"];
+  ASSERT_GE(pts.size(), 9u);
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    EXPECT_GT(pts[k]["closure_m"].get<double>(), pts[k - 1]["closure_m"].get<double>())
+        << "closure must grow with stress";
+    EXPECT_GE(pts[k]["joint_contacts"].get<int>(), pts[k - 1]["joint_contacts"].get<int>() - 1);
+  }
+  // the criterion: tangent stiffness rises at least tenfold from 1 to
+  // 120 MPa (pts[1] is 1 MPa: 0.5 MPa starts the schedule)
+  ASSERT_DOUBLE_EQ(pts[1]["stress_Pa"].get<double>(), 1e6);
+  const double k_low = pts[1]["tangent_stiffness_Pa_per_m"];
+  const double k_high = pts.back()["tangent_stiffness_Pa_per_m"];
+  EXPECT_GT(k_high, 10.0 * k_low);
+  EXPECT_GT(pts.back()["joint_contacts"].get<int>(), pts.front()["joint_contacts"].get<int>());
+  EXPECT_GT(pts.back()["second_branch_contacts"].get<int>(), 0);
+}
+
+TEST(JointCompression, BadScheduleIsRefused) {
+  auto j = test_params()["compression"];
+  j["stress_max_Pa"] = 0.1e6;  // below stress_min_Pa
+  EXPECT_THROW(bpm::JointCompressParams::from_json(j), bpm::InputError);
+  auto m = small_rock();
+  auto p = test_params();
+  p.erase("joint");
+  EXPECT_THROW(bpm::run_joint_compression(m, p, ::testing::TempDir()), bpm::InputError);
+}
