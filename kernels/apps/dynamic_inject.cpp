@@ -1,20 +1,129 @@
 // dynamic-inject: runs a Ricker wave test on a state and writes the traces.
+//
+// Without a "mode" key in the parameters: the wave test of bpm/wave.hpp on
+// --state. With "mode": "joint": waves across the compressed joint
+// (bpm/joint_dynamic.hpp). --state is the compressed jointed state; the
+// reference is --reference-state, the intact specimen unloaded (the packing
+// state), compressed here to the same stress_Pa with the joint compression's
+// boundaries (bpm/joint_compress.hpp). Both runs get the same transition and
+// pulse and record at the same positions; --traces and --reference-traces
+// are the inputs of `extract-waves` joint mode, --snapshots the velocity
+// snapshots of the joint run around the joint while the wave crosses it.
 #include <chrono>
 
 #include "app_main.hpp"
 #include "bpm/io.hpp"
+#include "bpm/joint_compress.hpp"
+#include "bpm/joint_dynamic.hpp"
 #include "bpm/wave.hpp"
 
+namespace {
+
+bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
+                         const std::string& reference_state, const std::string& traces,
+                         const std::string& reference_traces, const std::string& snapshots) {
+  if (reference_state.empty() || reference_traces.empty() || snapshots.empty())
+    throw bpm::InputError(
+        "mode \"joint\" needs --reference-state, --reference-traces and --snapshots");
+  const auto p = bpm::JointInjectParams::from_json(j);
+  if (!j.contains("reference") || !j.at("reference").is_object())
+    throw bpm::InputError("missing parameter object 'reference'");
+  const auto& rj = j.at("reference");
+  bpm::reject_unknown_keys(rj, {"equilibrium_ratio", "max_steps", "damping"},
+                           "dynamic-inject (joint mode, reference)");
+  bpm::JointCompressParams cp;
+  cp.stresses = {p.stress};
+  cp.relax.ratio = bpm::require_positive(rj, "equilibrium_ratio", 0.1);
+  cp.relax.max_steps = bpm::require_integer(rj, "max_steps", 100, 100000000);
+  cp.relax.damping = bpm::require_number(rj, "damping", 0.0, 0.99);
+
+  auto jointed = bpm::load_state(state);
+  auto intact = bpm::load_state(reference_state);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ref_compress = bpm::compress_normal(intact, cp);
+  const double compress_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const auto probes = bpm::joint_probe_positions(jointed, p);
+  const double hj = bpm::joint_line_height(jointed);
+  const double t_joint = p.shift_periods / p.frequency + (hj - p.input_height) / p.absorb_cp;
+  const std::vector<double> snap_times = {t_joint - 0.5 / p.frequency, t_joint,
+                                          t_joint + 0.5 / p.frequency};
+  auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true);
+  std::vector<double> heights;
+  for (const auto& s : joint_run.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
+  auto ref_run = bpm::run_joint_inject(intact, p, probes, heights, {}, true);
+  ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
+
+  bpm::save_traces(traces, joint_run.traces);
+  bpm::save_traces(reference_traces, ref_run.traces);
+  bpm::write_json_atomically(snapshots, {{"joint_height_m", hj}, {"stress_Pa", p.stress},
+                                         {"frequency_Hz", p.frequency},
+                                         {"amplitude_m_s", p.amplitude},
+                                         {"snapshots", joint_run.snapshots}});
+  const double n_steps = static_cast<double>(joint_run.steps + joint_run.transition.steps);
+  const double ns = 1e9 * joint_run.wall_time_s /
+                    (n_steps * static_cast<double>(jointed.particles.size()));
+  auto metric = [](const char* name, double v, const char* unit) {
+    return bpm::json{{"name", name}, {"value", v}, {"unit", unit}};
+  };
+  const auto& tj = joint_run.transition;
+  const auto& tr = ref_run.transition;
+  return {
+      {"stress_Pa", p.stress},
+      {"joint_height_m", hj},
+      {"rho_continuum_kg_m3", jointed.meta.at("rho_continuum_kg_m3")},
+      {"n_particles", jointed.particles.size()},
+      {"n_particles_reference", intact.particles.size()},
+      {"transition", tj.to_json()},
+      {"reference_transition", tr.to_json()},
+      {"reference_compression", {{"steps", ref_compress[0].relax.steps},
+                                 {"ratio", ref_compress[0].relax.ratio},
+                                 {"wall_time_s", compress_wall}}},
+      {"probe_match_max_m", ref_run.traces.meta["probe_match_max_m"]},
+      {"metrics",
+       {metric("wall_time", joint_run.wall_time_s + ref_run.wall_time_s, "s"),
+        metric("wall_time_joint", joint_run.wall_time_s, "s"),
+        metric("wall_time_reference", ref_run.wall_time_s, "s"),
+        metric("wall_time_reference_compression", compress_wall, "s"),
+        metric("ns_per_particle_step", ns, "ns"),
+        metric("quiet_rms_velocity", tj.rms_velocity, "m/s"),
+        metric("quiet_rms_over_amplitude", tj.rms_velocity / p.amplitude, "1"),
+        metric("quiet_rms_velocity_reference", tr.rms_velocity, "m/s"),
+        metric("transition_rounds", tj.rounds, "1"),
+        metric("transition_steps", static_cast<double>(tj.steps), "1"),
+        metric("probe_match_max", ref_run.traces.meta["probe_match_max_m"].get<double>(), "m")}}};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"Inject a Ricker P-wave at the bottom strip and record probe sections.",
+  CLI::App app{"Inject a Ricker P-wave at the bottom strip and record probe sections "
+               "(mode \"joint\": across the compressed joint, with an intact reference).",
                "dynamic-inject"};
-  std::string params, state, traces, summary;
+  std::string params, state, traces, summary, reference_state, reference_traces, snapshots;
   app.add_option("--params", params, "wave-test parameters (JSON)")->required();
   app.add_option("--state", state, "input state file (BPMSTATE)")->required();
   app.add_option("--traces", traces, "trace file to write (BPMTRACE)")->required();
   app.add_option("--summary", summary, "run summary to write (JSON)")->required();
+  app.add_option("--reference-state", reference_state,
+                 "joint mode: the intact specimen, unloaded (BPMSTATE)");
+  app.add_option("--reference-traces", reference_traces,
+                 "joint mode: trace file of the intact reference run to write (BPMTRACE)");
+  app.add_option("--snapshots", snapshots,
+                 "joint mode: ball velocity snapshots near the joint to write (JSON)");
   return bpm::app_main(app, argc, argv, [&] {
-    const auto w = bpm::WaveTestParams::from_json(bpm::read_json_file(params));
+    const auto j = bpm::read_json_file(params);
+    if (j.contains("mode")) {
+      const std::string mode = bpm::require_string(j, "mode");
+      if (mode != "joint")
+        throw bpm::InputError("parameter 'mode' = \"" + mode +
+                              "\" is not joint (leave 'mode' out for the wave test)");
+      bpm::write_json_atomically(
+          summary, run_joint_mode(j, state, reference_state, traces, reference_traces, snapshots));
+      return;
+    }
+    const auto w = bpm::WaveTestParams::from_json(j);
     auto model = bpm::load_state(state);
     const auto start = std::chrono::steady_clock::now();
     const auto t = bpm::run_wave_test(model, w, true);

@@ -1,0 +1,300 @@
+#include "bpm/joint_dynamic.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "bpm/boundary.hpp"
+#include "bpm/progress.hpp"
+#include "bpm/wave.hpp"
+
+namespace bpm {
+
+TransitionSettings TransitionSettings::from_json(const json& j) {
+  reject_unknown_keys(j, {"mass_scale_start", "stages", "steps_per_stage", "damping",
+                          "decay_steps", "quiet_steps", "quiet_fraction", "max_rounds"},
+                      "dynamic-inject (joint mode, transition)");
+  TransitionSettings t;
+  t.mass_scale_start = require_number(j, "mass_scale_start", 1.0, 1e12);
+  t.stages = static_cast<int>(require_integer(j, "stages", 1, 100));
+  t.steps_per_stage = require_integer(j, "steps_per_stage", 0, 100000000);
+  t.damping = require_number(j, "damping", 0.0, 0.99);
+  t.decay_steps = require_integer(j, "decay_steps", 0, 100000000);
+  t.quiet_steps = require_integer(j, "quiet_steps", 1, 100000000);
+  t.quiet_fraction = require_positive(j, "quiet_fraction", 1.0);
+  t.max_rounds = static_cast<int>(require_integer(j, "max_rounds", 1, 1000));
+  return t;
+}
+
+json TransitionReport::to_json() const {
+  return {{"steps", steps}, {"rounds", rounds}, {"rms_velocity_m_s", rms_velocity},
+          {"limit_m_s", limit}, {"rms_history_m_s", rms_history}};
+}
+
+JointInjectParams JointInjectParams::from_json(const json& j) {
+  reject_unknown_keys(j, {"mode", "stress_Pa", "frequency_Hz", "amplitude_m_s", "shift_periods",
+                          "dt_s", "duration_s", "input_height_m", "reflected_offset_m",
+                          "top_offset_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
+                          "record_every", "snapshot_half_band_m", "transition", "reference"},
+                      "dynamic-inject (joint mode)");
+  JointInjectParams p;
+  p.stress = require_positive(j, "stress_Pa", 1e10);
+  p.frequency = require_positive(j, "frequency_Hz", 1e8);
+  p.amplitude = require_positive(j, "amplitude_m_s", 100.0);
+  p.shift_periods = require_number(j, "shift_periods", 0.5, 100.0);
+  p.dt = require_positive(j, "dt_s", 1.0);
+  p.duration = require_positive(j, "duration_s", 100.0);
+  p.input_height = require_number(j, "input_height_m", 0.0, 100.0);
+  p.reflected_offset = require_positive(j, "reflected_offset_m", 100.0);
+  p.top_offset = require_number(j, "top_offset_m", 0.0, 100.0);
+  p.probes_per_section = static_cast<int>(require_integer(j, "probes_per_section", 1, 1000));
+  p.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
+  p.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
+  p.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
+  p.snapshot_half_band = require_number(j, "snapshot_half_band_m", 0.0, 100.0);
+  if (!j.contains("transition") || !j.at("transition").is_object())
+    throw InputError("missing parameter object 'transition'");
+  p.transition = TransitionSettings::from_json(j.at("transition"));
+  return p;
+}
+
+double joint_line_height(const Model& m) {
+  const auto up = m.members("joint_upper"), lo = m.members("joint_lower");
+  if (up.empty() || lo.empty())
+    throw InputError("the state has no joint (groups joint_upper / joint_lower are empty)");
+  const auto& p = m.particles;
+  double lowest_up = kInf, highest_lo = -kInf;
+  for (auto i : up) lowest_up = std::min(lowest_up, p.y[i]);
+  for (auto i : lo) highest_lo = std::max(highest_lo, p.y[i]);
+  return 0.5 * (lowest_up + highest_lo) - bounding_box(p).ymin;
+}
+
+std::vector<BoundaryCondition> joint_wave_boundaries(const Model& m, const JointInjectParams& p,
+                                                     std::shared_ptr<double> gate) {
+  const Box b = bounding_box(m.particles);
+  const double rho = m.meta.at("rho_continuum_kg_m3").get<double>();
+  const Ricker pulse{p.frequency, p.amplitude, p.shift_periods / p.frequency};
+  BoundaryCondition bottom, top, left, right;
+  bottom.group = "bottom";
+  bottom.fixed = kDofX | kDofRot;
+  bottom.velocity_y = [pulse, gate](double t) { return t >= *gate ? pulse(t - *gate) : 0.0; };
+  top.group = "top";
+  top.stress_y = -p.stress;  // the static load stays
+  top.bf_depth = strip_bf_depth(m, "top", b.width());
+  top.absorbing = Absorbing{1, rho, p.absorb_cp, p.absorb_cs};
+  left.group = "left";
+  right.group = "right";
+  left.fixed = right.fixed = kDofX;
+  return {bottom, top, left, right};
+}
+
+double rms_velocity(const Particles& p) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) s += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  return p.size() ? std::sqrt(s / static_cast<double>(p.size())) : 0.0;
+}
+
+ProbePositions joint_probe_positions(const Model& jointed, const JointInjectParams& p) {
+  const Box b = bounding_box(jointed.particles);
+  const double hj = joint_line_height(jointed);
+  const double hr = hj - p.reflected_offset, ht = b.height() - p.top_offset;
+  if (hr <= p.input_height)
+    throw InputError("the reflected section (joint - reflected_offset_m = " + std::to_string(hr) +
+                     " m) is not above the input section");
+  if (ht <= hj) throw InputError("the transmitted section is not above the joint");
+  const Probes pr = choose_probes(jointed, {p.input_height, hr, ht}, p.probes_per_section);
+  ProbePositions out;
+  out.heights = pr.heights;
+  for (const auto& row : pr.balls) {
+    std::vector<double> xs, ys;
+    for (auto i : row) {
+      xs.push_back(jointed.particles.x[i]);
+      ys.push_back(jointed.particles.y[i]);
+    }
+    out.x.push_back(xs);
+    out.y.push_back(ys);
+  }
+  return out;
+}
+
+namespace {
+
+std::uint32_t nearest_ball(const Particles& p, double x, double y) {
+  std::uint32_t best = 0;
+  double best_d = kInf;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const double d = std::hypot(p.x[i] - x, p.y[i] - y);
+    if (d < best_d) { best_d = d; best = i; }
+  }
+  return best;
+}
+
+// The transition of the header comment; returns its report or throws.
+TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
+                        const std::vector<double>& inv_mass, const std::vector<double>& inv_inertia,
+                        bool show_progress) {
+  const auto& t = p.transition;
+  auto& q = m.particles;
+  TransitionReport r;
+  r.limit = t.quiet_fraction * p.amplitude;
+  auto set_scale = [&](double s) {
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      q.inv_mass[i] = inv_mass[i] / s;
+      q.inv_inertia[i] = inv_inertia[i] / s;
+    }
+    st.set_dt(p.dt * std::sqrt(s));
+  };
+  const long total = t.stages * t.steps_per_stage + t.max_rounds * (t.decay_steps + t.quiet_steps);
+  Progress progress("transition", total);
+  auto advance = [&](long n) {
+    for (long k = 0; k < n; ++k) {
+      st.step();
+      ++r.steps;
+      if (show_progress) progress.update(r.steps, st.time());
+    }
+  };
+  st.set_damping(t.damping);
+  for (int k = 0; k < t.stages; ++k) {
+    const double f = t.stages == 1 ? 1.0 : static_cast<double>(k) / (t.stages - 1);
+    set_scale(std::pow(t.mass_scale_start, 1.0 - f));
+    advance(t.steps_per_stage);
+  }
+  set_scale(1.0);
+  for (r.rounds = 1; r.rounds <= t.max_rounds; ++r.rounds) {
+    for (long k = 0; k < t.decay_steps; ++k) {
+      st.set_damping(t.damping * (1.0 - static_cast<double>(k + 1) / t.decay_steps));
+      advance(1);
+    }
+    st.set_damping(0.0);
+    advance(t.quiet_steps);
+    r.rms_velocity = rms_velocity(q);
+    r.rms_history.push_back(r.rms_velocity);
+    if (r.rms_velocity < r.limit) break;
+    st.set_damping(t.damping);
+  }
+  if (show_progress) progress.finish(r.steps, st.time());
+  if (r.rounds > t.max_rounds)
+    throw SimulationError("the model is not quiet after the transition: RMS ball velocity " +
+                          std::to_string(r.rms_velocity) + " m/s >= " + std::to_string(r.limit) +
+                          " m/s (" + std::to_string(t.quiet_fraction * 100) +
+                          " % of the wave amplitude) after " + std::to_string(t.max_rounds) +
+                          " damped rounds");
+  return r;
+}
+
+}  // namespace
+
+JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
+                                   const ProbePositions& probes,
+                                   const std::vector<double>& probe_heights_m,
+                                   const std::vector<double>& snapshot_times, bool show_progress) {
+  const auto start = std::chrono::steady_clock::now();
+  auto& q = m.particles;
+  q.restore_physical_inertia();
+  for (auto* v : {&q.vx, &q.vy, &q.omega}) std::fill(v->begin(), v->end(), 0.0);
+  auto gate = std::make_shared<double>(kInf);
+  auto boundaries = build_boundaries(m, joint_wave_boundaries(m, p, gate));  // halves the top
+  const std::vector<double> inv_mass = q.inv_mass, inv_inertia = q.inv_inertia;
+  const double s0 = p.transition.mass_scale_start;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    q.inv_mass[i] /= s0;
+    q.inv_inertia[i] /= s0;
+  }
+  StepSettings s{.dt = p.dt * std::sqrt(s0)};  // refused here when dt exceeds dt_crit
+  s.max_kinetic_energy = 0.5 * m.total_mass() * std::pow(100.0 * p.amplitude, 2);
+  Stepper st(m, s, std::move(boundaries));
+
+  JointInjectResult out;
+  out.transition = settle(st, m, p, inv_mass, inv_inertia, show_progress);
+
+  // probes: the balls nearest to the given positions
+  const Box box = bounding_box(q);
+  std::vector<std::vector<std::uint32_t>> balls;
+  Traces& t = out.traces;
+  json sections = json::array();
+  double worst_match = 0.0;
+  for (std::size_t k = 0; k < probes.x.size(); ++k) {
+    std::vector<std::uint32_t> row;
+    json ids = json::array();
+    double y_sum = 0.0;
+    for (std::size_t c = 0; c < probes.x[k].size(); ++c) {
+      const auto i = nearest_ball(q, probes.x[k][c], probes.y[k][c]);
+      worst_match = std::max(worst_match, std::hypot(q.x[i] - probes.x[k][c], q.y[i] - probes.y[k][c]));
+      row.push_back(i);
+      ids.push_back(q.id[i]);
+      y_sum += q.y[i] - box.ymin;
+      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(c);
+      t.names.push_back(base + "_vy");
+      t.names.push_back(base + "_vx");
+    }
+    const double own = y_sum / static_cast<double>(row.size());
+    sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids},
+                        {"probe_height_m", probe_heights_m.empty() ? own : probe_heights_m[k]},
+                        {"own_probe_height_m", own}});
+    balls.push_back(row);
+  }
+  t.names.push_back("input_vy");
+  const Ricker input{p.frequency, p.amplitude, p.shift_periods / p.frequency};
+  t.dt = p.dt * p.record_every;
+  t.t0 = 0.5 * p.dt;
+  t.meta = {{"sections", sections}, {"frequency_Hz", p.frequency},
+            {"amplitude_m_s", p.amplitude}, {"shift_s", input.shift}, {"stress_Pa", p.stress},
+            {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()},
+            {"probe_match_max_m", worst_match}, {"transition", out.transition.to_json()}};
+  try {
+    t.meta["joint_height_m"] = joint_line_height(m);
+  } catch (const InputError&) {
+  }
+  const long n_steps = static_cast<long>(std::ceil(p.duration / p.dt));
+  t.data.assign(t.names.size(), std::vector<double>());
+  for (auto& ch : t.data) ch.reserve(n_steps / p.record_every + 1);
+
+  // snapshot balls: within the band of the joint line (the reference: of
+  // the same height)
+  std::vector<std::uint32_t> band;
+  if (!snapshot_times.empty()) {
+    const double hj = t.meta.value("joint_height_m", 0.5 * box.height()) + box.ymin;
+    for (std::uint32_t i = 0; i < q.size(); ++i)
+      if (std::abs(q.y[i] - hj) <= p.snapshot_half_band) band.push_back(i);
+  }
+  std::size_t next_snap = 0;
+
+  *gate = st.time();  // injection starts now
+  const double t_on = st.time();
+  Progress progress("dynamic-inject joint", n_steps);
+  for (long k = 0; k < n_steps; ++k) {
+    const double t_half = st.time() + 0.5 * p.dt - t_on;
+    st.step();
+    if (k % p.record_every == 0) {
+      std::size_t c = 0;
+      for (const auto& row : balls)
+        for (auto i : row) {
+          t.data[c++].push_back(q.vy[i]);
+          t.data[c++].push_back(q.vx[i]);
+        }
+      t.data[c].push_back(input(t_half));
+    }
+    while (next_snap < snapshot_times.size() && t_half >= snapshot_times[next_snap]) {
+      json xs = json::array(), ys = json::array(), vx = json::array(), vy = json::array(),
+           r = json::array();
+      for (auto i : band) {
+        xs.push_back(q.x[i] - box.xmin);
+        ys.push_back(q.y[i] - box.ymin);
+        vx.push_back(q.vx[i]);
+        vy.push_back(q.vy[i]);
+        r.push_back(q.radius[i]);
+      }
+      out.snapshots.push_back({{"t_s", t_half}, {"x_m", xs}, {"y_m", ys}, {"radius_m", r},
+                               {"vx_m_s", vx}, {"vy_m_s", vy}});
+      ++next_snap;
+    }
+    if (show_progress) progress.update(k, st.time());
+  }
+  if (show_progress) progress.finish(n_steps, st.time());
+  out.steps = n_steps;
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace bpm

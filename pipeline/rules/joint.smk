@@ -1,0 +1,232 @@
+# Waves across the compressed joint (issue 6; Resende et al. 2010, Sect. 2.8, 3-4):
+#   joint_packing   the jointed specimen's own BPM packing: the packing of joint.case with
+#                   the joint's specimen size (joint.width_m, joint.height_m; see below why
+#                   the paper study's is taller than 600 mm);
+#   joint_compress  compress mode joint: cut the joint, load the intact copy and the jointed
+#                   specimen through the schedule (static tangent stiffness, Figs. 9-10), with
+#                   the wave stresses in the schedule so their states are saved;
+#   joint_inject    per wave stress: static -> dynamic transition and the 15 kHz Ricker pulse,
+#                   on the jointed state and on the intact reference compressed to the same
+#                   stress (dynamic-inject mode joint);
+#   joint_extract   extract-waves mode joint (input, reflected, transmitted, spectra);
+#   joint_fit       fit-ddt (K_T, K_R, T, R, energy balance, group delay);
+#   joint_summary   the per-stress table with the static tangent stiffness and the checks of
+#                   the issue, into the results DB (stage "joint_summary");
+#   Figs. 16-21.
+#
+# Why a taller specimen: the bottom strip is held (zero velocity outside the pulse), so the
+# wave reflected by the joint comes back off it. At the reflected section (135 mm below the
+# joint) that echo follows the reflected wave by 2 (h_joint - 0.135) / c_p: 79 us in the
+# paper's 600 mm specimen, less than the 15 kHz Ricker's own length (about 1.8 / f = 120 us),
+# so the echo falls inside the reflected window and K_R cannot be isolated. With 800 mm it is
+# 126 us and the windows are clean (extract-waves reports the margins; a window reaching the
+# next arrival is a warning in waves.json). Set joint.height_m: 0.6 to reproduce the paper's
+# geometry and read the warning.
+# Included before database.smk, which ingests joint_run_files().
+import json
+import time
+
+JOINT = config["joint"]
+JOINT_CASE = JOINT["case"]
+JOINT_ON = JOINT.get("enabled", True) and JOINT_CASE in config["packings"]
+JOINT_STRESS = [study_params.stress_label(s) for s in JOINT["stresses_Pa"]]
+JOINT_DIR = f"{RESULTS}/joint"
+JOINT_FIGS = ["fig16_velocity_vectors", "fig17_waveforms", "fig18_reflected_spectra",
+              "fig19_transmitted_spectra", "fig20_coefficients", "fig21_stiffness"]
+
+wildcard_constraints:
+    jstress="|".join(re.escape(s) for s in JOINT_STRESS) or "NONE",
+
+
+def joint_outputs():
+    if not JOINT_ON:
+        return []
+    return [f"{RESULTS}/figures/{name}.png" for name in JOINT_FIGS]
+
+
+def joint_run_files(wildcards=None):
+    if not JOINT_ON:
+        return []
+    runs = [f"{JOINT_DIR}/packing/run.json", f"{JOINT_DIR}/compress/run.json",
+            f"{JOINT_DIR}/summary/run.json"]
+    for stage in ("inject", "waves", "ddt"):
+        runs += expand(f"{JOINT_DIR}/{stage}/{{jstress}}/run.json", jstress=JOINT_STRESS)
+    return runs
+
+
+def joint_speeds_input(wildcards=None):
+    """The BPM's measured c_p (resolution study's calibration) when that packing runs."""
+    return [speeds_file(JOINT_CASE)] if JOINT_CASE in CASES else []
+
+
+def joint_speeds(paths):
+    if paths:
+        with open(paths[0]) as handle:
+            s = json.load(handle)
+        return float(s["absorb_cp_m_s"]), float(s["absorb_cs_m_s"]), "calibration run"
+    return float(JOINT["c_p_m_s"]), float(JOINT["c_s_m_s"]), "parameter joint.c_p_m_s"
+
+
+rule joint_packing:
+    input:
+        exe=os.path.join(BIN, "packing"),
+    output:
+        state=f"{JOINT_DIR}/packing/state.bin",
+        report=f"{JOINT_DIR}/packing/report.json",
+        params=f"{JOINT_DIR}/packing/params.json",
+        run=f"{JOINT_DIR}/packing/run.json",
+    log:
+        f"{JOINT_DIR}/packing/log",
+    params:
+        resolved=lambda w: study_params.joint_packing_params(config),
+    threads: 1
+    run:
+        stage_runner.run_stage(
+            stage="joint_packing", case=JOINT_CASE, executable=input.exe,
+            params=params.resolved, params_path=output.params, run_path=output.run,
+            log_path=log[0], metrics_json=output.report, repo_dir=REPO, threads=threads,
+            args=["--out", output.state, "--report", output.report])
+
+
+rule joint_compress:
+    input:
+        exe=os.path.join(BIN, "compress"),
+        state=f"{JOINT_DIR}/packing/state.bin",
+    output:
+        result=f"{JOINT_DIR}/compress/result.json",
+        states=expand(f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin", jstress=JOINT_STRESS),
+        params=f"{JOINT_DIR}/compress/params.json",
+        run=f"{JOINT_DIR}/compress/run.json",
+    log:
+        f"{JOINT_DIR}/compress/log",
+    params:
+        resolved=lambda w: study_params.joint_compress_params(config),
+    threads: 1
+    run:
+        stage_runner.run_stage(
+            stage="joint_compress", case=JOINT_CASE, executable=input.exe,
+            params=params.resolved, params_path=output.params, run_path=output.run,
+            log_path=log[0], metrics_json=output.result, repo_dir=REPO, threads=threads,
+            args=["--state", input.state, "--out-dir", os.path.dirname(output.result)])
+
+
+rule joint_inject:
+    input:
+        exe=os.path.join(BIN, "dynamic-inject"),
+        state=f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin",
+        reference=f"{JOINT_DIR}/packing/state.bin",
+        speeds=joint_speeds_input,
+    output:
+        traces=f"{JOINT_DIR}/inject/{{jstress}}/traces.bin",
+        reference=f"{JOINT_DIR}/inject/{{jstress}}/reference.bin",
+        snapshots=f"{JOINT_DIR}/inject/{{jstress}}/snapshots.json",
+        summary=f"{JOINT_DIR}/inject/{{jstress}}/summary.json",
+        params=f"{JOINT_DIR}/inject/{{jstress}}/params.json",
+        run=f"{JOINT_DIR}/inject/{{jstress}}/run.json",
+    log:
+        f"{JOINT_DIR}/inject/{{jstress}}/log",
+    threads: 1
+    run:
+        c_p, c_s, source = joint_speeds(list(input.speeds))
+        p = study_params.joint_inject_params(config, wildcards.jstress, c_p, c_s)
+        stage_runner.run_stage(
+            stage="joint_inject", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
+            params=p, params_path=output.params, run_path=output.run, log_path=log[0],
+            metrics_json=output.summary, repo_dir=REPO, threads=threads,
+            args=["--state", input.state, "--reference-state", input.reference,
+                  "--traces", output.traces, "--reference-traces", output.reference,
+                  "--snapshots", output.snapshots, "--summary", output.summary])
+
+
+rule joint_extract:
+    input:
+        exe=os.path.join(BIN, "extract-waves"),
+        traces=f"{JOINT_DIR}/inject/{{jstress}}/traces.bin",
+        reference=f"{JOINT_DIR}/inject/{{jstress}}/reference.bin",
+        summary=f"{JOINT_DIR}/inject/{{jstress}}/summary.json",
+        inject_params=f"{JOINT_DIR}/inject/{{jstress}}/params.json",
+    output:
+        waves=f"{JOINT_DIR}/waves/{{jstress}}/waves.json",
+        params=f"{JOINT_DIR}/waves/{{jstress}}/params.json",
+        run=f"{JOINT_DIR}/waves/{{jstress}}/run.json",
+    log:
+        f"{JOINT_DIR}/waves/{{jstress}}/log",
+    threads: 1
+    run:
+        with open(input.summary) as h:
+            summary = json.load(h)
+        with open(input.inject_params) as h:
+            ip = json.load(h)
+        p = study_params.joint_extract_params(config, summary["joint_height_m"], ip["absorb_cp_m_s"])
+        stage_runner.run_stage(
+            stage="joint_waves", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
+            params=p, params_path=output.params, run_path=output.run, log_path=log[0],
+            metrics_json=output.waves, repo_dir=REPO, threads=threads,
+            args=["--traces", input.traces, "--reference", input.reference,
+                  "--out", output.waves])
+
+
+rule joint_fit:
+    input:
+        exe=os.path.join(BIN, "fit-ddt"),
+        waves=f"{JOINT_DIR}/waves/{{jstress}}/waves.json",
+        summary=f"{JOINT_DIR}/inject/{{jstress}}/summary.json",
+        inject_params=f"{JOINT_DIR}/inject/{{jstress}}/params.json",
+    output:
+        ddt=f"{JOINT_DIR}/ddt/{{jstress}}/ddt.json",
+        params=f"{JOINT_DIR}/ddt/{{jstress}}/params.json",
+        run=f"{JOINT_DIR}/ddt/{{jstress}}/run.json",
+    log:
+        f"{JOINT_DIR}/ddt/{{jstress}}/log",
+    threads: 1
+    run:
+        with open(input.summary) as h:
+            summary = json.load(h)
+        with open(input.inject_params) as h:
+            ip = json.load(h)
+        p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
+             "band_fraction": JOINT["band_fraction"]}
+        stage_runner.run_stage(
+            stage="joint_ddt", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
+            params=p, params_path=output.params, run_path=output.run, log_path=log[0],
+            metrics_json=output.ddt, repo_dir=REPO, threads=threads,
+            args=["--waves", input.waves, "--out", output.ddt])
+
+
+rule joint_summary:
+    input:
+        compress=f"{JOINT_DIR}/compress/result.json",
+        ddt=expand(f"{JOINT_DIR}/ddt/{{jstress}}/ddt.json", jstress=JOINT_STRESS),
+        inject=expand(f"{JOINT_DIR}/inject/{{jstress}}/summary.json", jstress=JOINT_STRESS),
+        inject_runs=expand(f"{JOINT_DIR}/inject/{{jstress}}/run.json", jstress=JOINT_STRESS),
+        waves=expand(f"{JOINT_DIR}/waves/{{jstress}}/waves.json", jstress=JOINT_STRESS),
+    output:
+        summary=f"{JOINT_DIR}/summary/summary.json",
+        run=f"{JOINT_DIR}/summary/run.json",
+    run:
+        start = time.monotonic()
+        load = lambda path: json.load(open(path))
+        s = study_params.joint_summary(
+            JOINT["stresses_Pa"], load(input.compress), [load(p) for p in input.ddt],
+            [load(p) for p in input.inject], [load(p) for p in input.inject_runs],
+            [load(p) for p in input.waves])
+        stage_runner.write_json_atomic(output.summary, s)
+        params = {"stresses_Pa": list(JOINT["stresses_Pa"])}
+        stage_runner.write_json_atomic(output.run, {
+            "stage": "joint_summary", "case": JOINT_CASE, "params": params,
+            "param_hash": stage_runner.param_hash(params), "git_rev": stage_runner.git_rev(REPO),
+            "wall_time_s": time.monotonic() - start, "status": "ok", "metrics": s["metrics"]})
+
+
+rule figure_joint:
+    input:
+        script=os.path.join(REPO, "pipeline/figures/{jfig}.py"),
+        summary=f"{JOINT_DIR}/summary/summary.json",
+    output:
+        f"{RESULTS}/figures/{{jfig}}.png",
+    wildcard_constraints:
+        jfig="|".join(JOINT_FIGS),
+    log:
+        f"{RESULTS}/figures/{{jfig}}.log",
+    shell:
+        '{input.script} --joint-dir ' + JOINT_DIR + ' --summary {input.summary} --out {output} 2> {log}'
