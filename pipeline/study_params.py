@@ -158,7 +158,12 @@ def calibration_speeds(config, case, calibration_waves):
     cannot measure c_s, so c_s keeps the first guess's ratio c_s/c_p.
     """
     pack = config["packings"][case]
-    c_p = float(calibration_waves["speed_xcorr_m_s"])
+    c_p = calibration_waves.get("speed_xcorr_m_s")
+    if c_p is None:
+        raise ValueError(f"{case}: the calibration run measured no c_p (speed_xcorr_m_s is null: "
+                         "the speed sections recorded the same arrival; are the probes inside "
+                         "the bottom strip? see the packing report's strip_sizes)")
+    c_p = float(c_p)
     if not 0.2 * pack["c_p_guess_m_s"] < c_p < 5.0 * pack["c_p_guess_m_s"]:
         raise ValueError(f"{case}: calibration c_p = {c_p} m/s is implausible "
                          f"(first guess {pack['c_p_guess_m_s']} m/s)")
@@ -211,3 +216,121 @@ def check_consistency(config):
         raise ValueError("packings: every packing is disabled (enabled: false)")
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
+
+
+# ---- Waves across the compressed joint (pipeline/rules/joint.smk) ----
+
+def stress_label(stress_Pa):
+    """File label of a compression state, as `compress` mode joint writes it: 17.5 MPa -> "17.5"."""
+    return f"{round(stress_Pa / 1e4) / 100:g}"
+
+
+def joint_packing_params(config):
+    """The jointed specimen's packing: joint.case's packing at the joint's specimen size."""
+    j = config["joint"]
+    params = packing_params(config, j["case"])
+    params["width_m"] = j["width_m"]
+    params["height_m"] = j["height_m"]
+    return params
+
+
+def joint_compress_params(config):
+    j = config["joint"]
+    c = dict(j["compression"])
+    c["required_Pa"] = sorted(set(list(c.get("required_Pa", [])) + list(j["stresses_Pa"])))
+    return {"mode": "joint", "joint": dict(j["cut"]), "compression": c}
+
+
+def joint_inject_params(config, label, c_p, c_s):
+    j = config["joint"]
+    stress = next(s for s in j["stresses_Pa"] if stress_label(s) == label)
+    f = j["frequency_Hz"]
+    duration = 2 * j["shift_periods"] / f + j["duration_height_factor"] * j["height_m"] / c_p
+    c = j["compression"]
+    return {
+        "mode": "joint", "stress_Pa": stress, "frequency_Hz": f,
+        "amplitude_m_s": j["amplitude_m_s"], "shift_periods": j["shift_periods"],
+        "dt_s": config["waves"]["dt_s"], "duration_s": duration,
+        "input_height_m": j["input_height_m"], "reflected_offset_m": j["reflected_offset_m"],
+        "top_offset_m": j["top_offset_m"],
+        "probes_per_section": config["waves"]["probes_per_section"],
+        "absorb_cp_m_s": c_p, "absorb_cs_m_s": c_s, "record_every": j["record_every"],
+        "snapshot_half_band_m": j["snapshot_half_band_m"],
+        "transition": dict(j["transition"]),
+        "reference": {"equilibrium_ratio": c["equilibrium_ratio"],
+                      "max_steps": c["max_steps_per_increment"], "damping": c["damping"]},
+    }
+
+
+def joint_extract_params(config, joint_height_m, c_p):
+    j = config["joint"]
+    f = j["frequency_Hz"]
+    return {"mode": "joint", "input_section": 0, "reflected_section": 1, "transmitted_section": 2,
+            "joint_height_m": joint_height_m, "c_p_m_s": c_p,
+            "window_pre_s": j["window_pre_periods"] / f,
+            "window_length_s": j["window_length_periods"] / f,
+            "taper": j["taper"], "pad_factor": j["pad_factor"], "f_max_Hz": j["f_max_Hz"]}
+
+
+def _metric(ddt, name):
+    return next(m["value"] for m in ddt["metrics"] if m["name"] == name)
+
+
+def joint_summary(stresses, compress, ddts, injects, inject_runs, waves):
+    """Per wave stress: K_T, K_R (standard DDT), T, R, sqrt(R^2+T^2) over the band, the static
+    tangent stiffness at the nearest schedule point, dynamic/static ratios, and the checks
+    of issue 6 (reported, never enforced)."""
+    points = compress["points"]
+    rows, metrics = [], []
+    for s, d, inj, run, w in zip(stresses, ddts, injects, inject_runs, waves):
+        p = min(points, key=lambda q: abs(q["stress_Pa"] - s))
+        k_static = p["tangent_stiffness_Pa_per_m"]
+        kt, kr = _metric(d, "K_T"), _metric(d, "K_R")
+        row = {
+            "stress_Pa": s, "label": stress_label(s), "K_T_Pa_per_m": kt, "K_R_Pa_per_m": kr,
+            "K_T_literal_eq1_Pa_per_m": _metric(d, "K_T_literal_eq1"),
+            "K_R_literal_eq1_Pa_per_m": _metric(d, "K_R_literal_eq1"),
+            "T_band": _metric(d, "T_band"), "R_band": _metric(d, "R_band"),
+            "energy_norm_band": _metric(d, "energy_norm_band"),
+            "T_peak": _metric(d, "T_peak"), "R_peak": _metric(d, "R_peak"),
+            "energy_norm_peak": _metric(d, "energy_norm_peak"),
+            "band_f_lo_Hz": _metric(d, "band_f_lo"), "band_f_hi_Hz": _metric(d, "band_f_hi"),
+            "residual_rms_T": _metric(d, "residual_rms_T"),
+            "residual_rms_R": _metric(d, "residual_rms_R"),
+            "static_stress_Pa": p["stress_Pa"], "static_tangent_Pa_per_m": k_static,
+            "dynamic_over_static_T": kt / k_static if k_static > 0 else None,
+            "dynamic_over_static_R": kr / k_static if k_static > 0 else None,
+            "K_R_over_K_T": kr / kt if kt > 0 else None,
+            "quiet_rms_velocity_m_s": inj["transition"]["rms_velocity_m_s"],
+            "quiet_limit_m_s": inj["transition"]["limit_m_s"],
+            "inject_wall_time_s": run["wall_time_s"],
+            "extraction_warnings": w.get("diagnostics", {}).get("warnings", []),
+        }
+        rows.append(row)
+        tag = row["label"] + "MPa"
+        for key, name, unit in (("K_T_Pa_per_m", "K_T", "Pa/m"), ("K_R_Pa_per_m", "K_R", "Pa/m"),
+                                ("T_band", "T", "1"), ("R_band", "R", "1"),
+                                ("energy_norm_band", "energy_norm", "1"),
+                                ("static_tangent_Pa_per_m", "static_stiffness", "Pa/m"),
+                                ("dynamic_over_static_T", "dynamic_over_static_T", "1"),
+                                ("dynamic_over_static_R", "dynamic_over_static_R", "1"),
+                                ("K_R_over_K_T", "K_R_over_K_T", "1"),
+                                ("quiet_rms_velocity_m_s", "quiet_rms_velocity", "m/s")):
+            if row[key] is not None:
+                metrics.append({"name": f"{name}_{tag}", "value": row[key], "unit": unit})
+    high = [r for r in rows if r["stress_Pa"] >= 5e6]
+    checks = {
+        "K_rises_with_stress": all(b["K_T_Pa_per_m"] > a["K_T_Pa_per_m"]
+                                   for a, b in zip(rows, rows[1:])),
+        "K_R_within_25pct_of_K_T_ge_5MPa": all(abs(r["K_R_over_K_T"] - 1) <= 0.25 for r in high),
+        "energy_norm_within_3pct_ge_5MPa": all(abs(r["energy_norm_band"] - 1) <= 0.03 for r in high),
+        "dynamic_above_static_everywhere": all(
+            r["dynamic_over_static_T"] is not None and r["dynamic_over_static_T"] > 1
+            and r["dynamic_over_static_R"] > 1 for r in rows),
+        "no_extraction_warnings": all(not r["extraction_warnings"] for r in rows),
+    }
+    wall = sum(r["inject_wall_time_s"] for r in rows)
+    metrics.append({"name": "wave_series_wall_time", "value": wall, "unit": "s"})
+    for k, v in checks.items():
+        metrics.append({"name": f"check_{k}", "value": 1 if v else 0, "unit": "1"})
+    return {"rows": rows, "checks": checks, "wave_series_wall_time_s": wall, "metrics": metrics}
