@@ -33,6 +33,7 @@ include: "pipeline/rules/packing.smk"
 include: "pipeline/rules/waves.smk"
 include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
+include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
 
@@ -42,3 +43,4 @@ rule all:
         f"{RESULTS}/figures/wave_speed_vs_frequency.png",
         resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table
         rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled
+        joint_outputs(),  # Figs. 16-21: waves across the compressed joint (joint.smk)

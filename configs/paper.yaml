@@ -72,3 +72,36 @@ resolution:
   calibration_frequency_Hz: 20000
   loss_threshold: 0.05
   figure_frequency_Hz: 10000
+
+# Waves across the compressed joint (issue 6, Sect. 3-4; pipeline/rules/joint.smk).
+joint:
+  enabled: true
+  case: bpm
+  width_m: 0.09
+  # Taller than the paper's 0.6 m so the reflected wave's echo off the held bottom strip
+  # arrives after the reflected window at 135 mm below the joint (joint.smk header).
+  height_m: 0.8
+  cut: {height_fraction: 0.5, band_half_width_m: 6.0e-4, wall_gap_m: 1.33e-3, d_ki: 0.01,
+        d_kf: 1.0, d_radius: 0.1, friction: 0.5}
+  compression: {stress_min_Pa: 5.0e+5, stress_max_Pa: 1.2e+8, n_increments: 12,
+                equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7}
+  stresses_Pa: [1.0e+6, 5.0e+6, 1.75e+7, 2.5e+7, 8.0e+7, 1.2e+8]
+  frequency_Hz: 15000
+  amplitude_m_s: 8.8e-3
+  shift_periods: 1.5
+  duration_height_factor: 1.3
+  input_height_m: 0.006
+  reflected_offset_m: 0.135
+  top_offset_m: 0.006
+  record_every: 2
+  snapshot_half_band_m: 0.02
+  c_p_m_s: 4191.0
+  c_s_m_s: 2560.0
+  transition: {mass_scale_start: 100.0, stages: 5, steps_per_stage: 400, damping: 0.7,
+               decay_steps: 1000, quiet_steps: 400, quiet_fraction: 0.01, max_rounds: 12}
+  window_pre_periods: 0.9
+  window_length_periods: 1.8
+  taper: 0.05
+  pad_factor: 8
+  f_max_Hz: 60000
+  band_fraction: 0.1

@@ -15,3 +15,19 @@ waves:
   # The paper's sections scaled by one third, so the speed is still measured
   # between sections 1 and 3 well away from both boundaries.
   sections_m: [0.004, 0.06, 0.10, 0.14, 0.15]
+
+# Waves across the joint, small: a 20 x 120 mm specimen, two stresses, a 60 kHz pulse
+# (wavelength 70 mm, the paper's 280 mm scaled like the specimen), the reflected section
+# 30 mm below the joint. Not a physics result (the windows overlap the bottom echo).
+joint:
+  width_m: 0.02
+  height_m: 0.12
+  compression: {stress_min_Pa: 1.0e+6, stress_max_Pa: 2.5e+7, n_increments: 4,
+                equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7}
+  stresses_Pa: [5.0e+6, 2.5e+7]
+  frequency_Hz: 60000
+  input_height_m: 0.003
+  reflected_offset_m: 0.03
+  top_offset_m: 0.003
+  snapshot_half_band_m: 0.006
+  f_max_Hz: 240000

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 
 #include "bpm/boundary.hpp"
 #include "bpm/progress.hpp"
@@ -108,12 +109,15 @@ ProbePositions joint_probe_positions(const Model& jointed, const JointInjectPara
   out.heights = pr.heights;
   for (const auto& row : pr.balls) {
     std::vector<double> xs, ys;
+    std::vector<std::uint32_t> id;
     for (auto i : row) {
+      id.push_back(jointed.particles.id[i]);
       xs.push_back(jointed.particles.x[i]);
       ys.push_back(jointed.particles.y[i]);
     }
     out.x.push_back(xs);
     out.y.push_back(ys);
+    out.ids.push_back(id);
   }
   return out;
 }
@@ -179,7 +183,7 @@ TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
                           std::to_string(r.rms_velocity) + " m/s >= " + std::to_string(r.limit) +
                           " m/s (" + std::to_string(t.quiet_fraction * 100) +
                           " % of the wave amplitude) after " + std::to_string(t.max_rounds) +
-                          " damped rounds");
+                          " damped rounds; RMS at each check: " + json(r.rms_history).dump());
   return r;
 }
 
@@ -211,6 +215,8 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   // probes: the balls nearest to the given positions
   const Box box = bounding_box(q);
   std::vector<std::vector<std::uint32_t>> balls;
+  std::unordered_map<std::uint32_t, std::uint32_t> by_id;
+  for (std::uint32_t i = 0; i < q.size(); ++i) by_id[q.id[i]] = i;
   Traces& t = out.traces;
   json sections = json::array();
   double worst_match = 0.0;
@@ -219,7 +225,9 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
     json ids = json::array();
     double y_sum = 0.0;
     for (std::size_t c = 0; c < probes.x[k].size(); ++c) {
-      const auto i = nearest_ball(q, probes.x[k][c], probes.y[k][c]);
+      const bool known = k < probes.ids.size() && c < probes.ids[k].size() &&
+                         by_id.count(probes.ids[k][c]);
+      const auto i = known ? by_id[probes.ids[k][c]] : nearest_ball(q, probes.x[k][c], probes.y[k][c]);
       worst_match = std::max(worst_match, std::hypot(q.x[i] - probes.x[k][c], q.y[i] - probes.y[k][c]));
       row.push_back(i);
       ids.push_back(q.id[i]);
@@ -244,7 +252,7 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
             {"probe_match_max_m", worst_match}, {"transition", out.transition.to_json()}};
   try {
     t.meta["joint_height_m"] = joint_line_height(m);
-  } catch (const InputError&) {
+  } catch (const std::exception&) {  // the intact reference has no joint groups
   }
   const long n_steps = static_cast<long>(std::ceil(p.duration / p.dt));
   t.data.assign(t.names.size(), std::vector<double>());

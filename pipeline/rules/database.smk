@@ -5,6 +5,7 @@ def all_run_files(wildcards=None):
     for stage in ("inject", "waves"):
         runs += expand(f"{RESULTS}/{stage}/{{case}}/{{freq}}/run.json", case=CASES, freq=FREQS)
     runs += rock_run_files()  # uniaxial tests of the BPM (rock.smk)
+    runs += joint_run_files()  # waves across the compressed joint (joint.smk)
     return runs + resolution_run_files()  # summaries and calibration runs (resolution.smk)
 
 rule database:

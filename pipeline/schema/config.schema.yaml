@@ -354,3 +354,60 @@ properties:
         minimum: 0
         maximum: 99
         default: 0
+
+  joint:
+    description: >
+      Waves across the compressed joint (issue 6; Sect. 2.8, 3-4; pipeline/rules/joint.smk):
+      the joint's own packing, compress mode joint, dynamic-inject mode joint per stress,
+      extract-waves mode joint, fit-ddt, Figs. 16-21. Defaults in configs/paper.yaml.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {description: Run the joint stages., type: boolean, default: true}
+      case:
+        description: Packing (kind bpm) whose microproperties the jointed specimen uses.
+        type: string
+      width_m: {description: Jointed specimen width., unit: m, type: number, exclusiveMinimum: 0, maximum: 10}
+      height_m:
+        description: >
+          Jointed specimen height (the paper's is 0.6; see joint.smk for why the
+          study uses a taller one: the bottom strip's echo of the reflected wave).
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      cut:
+        description: cut_joint parameters (kernels/include/bpm/joint.hpp, JointParams).
+        type: object
+      compression:
+        description: >
+          Static schedule of compress mode joint (JointCompressParams keys); the wave
+          stresses are added to its required_Pa.
+        type: object
+      stresses_Pa:
+        description: Normal stresses at which the wave is injected.
+        unit: Pa
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10}
+      frequency_Hz: {description: Ricker central frequency., unit: Hz, type: number, exclusiveMinimum: 0}
+      amplitude_m_s: {description: Peak strip velocity (Eq. 10, 0.1 MPa / (rho c_p))., unit: m/s, type: number, exclusiveMinimum: 0}
+      shift_periods: {description: Ricker shift t0 in periods., unit: "1", type: number, minimum: 0.5}
+      duration_height_factor: {description: "Recorded time: 2 t0 + factor * height / c_p.", unit: "1", type: number, exclusiveMinimum: 0}
+      input_height_m: {description: Input section above the bottom., unit: m, type: number, minimum: 0}
+      reflected_offset_m: {description: Reflected section below the joint (paper 0.135)., unit: m, type: number, exclusiveMinimum: 0}
+      top_offset_m: {description: Transmitted section below the specimen top., unit: m, type: number, minimum: 0}
+      record_every: {description: Timesteps between samples., unit: "1", type: integer, minimum: 1}
+      snapshot_half_band_m: {description: "Fig. 16: balls within this of the joint line.", unit: m, type: number, minimum: 0}
+      c_p_m_s: {description: "Absorbing c_p when joint.case's calibration does not run (packing disabled).", unit: m/s, type: number, exclusiveMinimum: 0}
+      c_s_m_s: {description: Absorbing c_s in the same case., unit: m/s, type: number, exclusiveMinimum: 0}
+      transition:
+        description: Static -> dynamic transition (TransitionSettings, kernels/include/bpm/joint_dynamic.hpp).
+        type: object
+      window_pre_periods: {description: Extraction window start before the expected peak, in periods., unit: "1", type: number, exclusiveMinimum: 0}
+      window_length_periods: {description: Extraction window length, in periods., unit: "1", type: number, exclusiveMinimum: 0}
+      taper: {description: Tukey taper fraction (Sect. 4 5 %)., unit: "1", type: number, minimum: 0, maximum: 1}
+      pad_factor: {description: FFT zero-padding factor., unit: "1", type: integer, minimum: 1}
+      f_max_Hz: {description: Highest frequency written., unit: Hz, type: number, exclusiveMinimum: 0}
+      band_fraction: {description: "fit-ddt band: |I| above this fraction of its maximum.", unit: "1", type: number, exclusiveMinimum: 0, maximum: 0.99}

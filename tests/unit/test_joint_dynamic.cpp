@@ -88,7 +88,9 @@ TEST(JointDynamic, TransitionLeavesTheModelQuiet) {
     EXPECT_GE(t->rounds, 1);
     EXPECT_EQ(t->rms_history.back(), t->rms_velocity);
   }
-  EXPECT_LT(r.reference.traces.meta["probe_match_max_m"].get<double>(), 1e-4)
+  // Same balls (ids); the jointed specimen's upper half has sunk by the closure of
+  // the cut band's aperture (a fraction of a ball), so positions differ by that.
+  EXPECT_LT(r.reference.traces.meta["probe_match_max_m"].get<double>(), 1e-3)
       << "the reference probes sit where the joint run's do";
 }
 

@@ -83,6 +83,7 @@ std::vector<BoundaryCondition> joint_wave_boundaries(const Model& m, const Joint
 struct ProbePositions {
   std::vector<double> heights;                  // requested, m above the bottom
   std::vector<std::vector<double>> x, y;        // [section][probe], absolute positions
+  std::vector<std::vector<std::uint32_t>> ids;  // [section][probe] ball ids (may be empty)
 };
 
 struct JointInjectResult {
@@ -94,7 +95,8 @@ struct JointInjectResult {
 };
 
 // Runs transition + injection on a compressed state. Probes are the balls
-// nearest to `probes` (positions), so the joint and the reference run record
+// with the given ids (genesis ids survive the joint cut), else those
+// nearest to the positions, so the joint and the reference run record
 // the same places; `probe_heights_m` (when not empty) is written as the
 // sections' probe_height_m, so both runs name the same sections (their own
 // mean probe height is written as own_probe_height_m). Snapshot times are
