@@ -81,7 +81,8 @@ joint:
   # Taller than the paper's 0.6 m so the reflected wave's echo off the held bottom strip
   # arrives after the reflected window at 135 mm below the joint (joint.smk header).
   height_m: 0.8
-  cut: {height_fraction: 0.5, band_half_width_m: 6.0e-4, wall_gap_m: 1.33e-3, d_ki: 0.01,
+  # band 0: only the balls of touching or bonded cross pairs go (the thinnest cut)
+  cut: {height_fraction: 0.5, band_half_width_m: 0.0, wall_gap_m: 1.33e-3, d_ki: 0.01,
         d_kf: 1.0, d_radius: 0.1, friction: 0.5}
   compression: {stress_min_Pa: 5.0e+5, stress_max_Pa: 1.2e+8, n_increments: 12,
                 equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7}
