@@ -127,6 +127,34 @@ constexpr long kMaxCycles = 200000;  // cap of any one equilibrium stage
 // 1e5+ cycles; the bonded release of step 5 then meets the strict ratio.
 constexpr double kVesselRatio = 1e-2;
 
+// Keeps the largest cluster of balls connected by bonds; returns how many
+// balls were deleted.
+std::size_t delete_unbonded(Model& m) {
+  const std::size_t n = m.particles.size();
+  std::vector<std::uint32_t> parent(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  auto root = [&](std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)
+    if (m.contacts.bonded[k]) {
+      const auto a = root(m.contacts.i[k]), b = root(m.contacts.j[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::size_t> size(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) ++size[root(i)];
+  const auto big = static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<char> keep(n);
+  std::size_t gone = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    keep[i] = root(i) == big;
+    gone += keep[i] ? 0 : 1;
+  }
+  if (gone) remove_particles(m, keep);
+  return gone;
+}
+
 }  // namespace
 
 // Steps 1b-4 on the vessel; defined in genesis_stages.cpp.
@@ -134,7 +162,7 @@ namespace detail {
 void grow_to_full_size(Vessel& v, const std::vector<double>& full, long steps, double alpha);
 double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alpha, long max_cycles,
                                 GenesisLog& log);
-double reduce_floaters(Vessel& v, int min_contacts, double r_cap, double sigma0, double tol,
+double reduce_floaters(Vessel& v, int min_contacts, double r_lo, double r_cap, double sigma0, double tol,
                        double alpha, long max_cycles, GenesisLog& log);
 }  // namespace detail
 
@@ -148,9 +176,11 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
   detail::grow_to_full_size(v, full, kGrowSteps, kAlpha);
   const long c1 = v.cycle(kMaxCycles, kVesselRatio, kAlpha, "genesis: compact");
   log_stage(log, "compact", kGrowSteps + c1, v);
-  log.radius_scale = detail::install_isotropic_stress(v, p.isotropic_stress, kVesselRatio,
-                                                      kAlpha, kMaxCycles, log);
-  log.radius_scale *= detail::reduce_floaters(v, p.floater_contacts, p.r_max, p.isotropic_stress, kVesselRatio,
+  log.vessel_area_factor = detail::install_isotropic_stress(v, p.isotropic_stress, kVesselRatio,
+                                                            kAlpha, kMaxCycles, log);
+  log.vessel_width = v.width;
+  log.vessel_height = v.height;
+  detail::reduce_floaters(v, p.floater_contacts, p.r_min, p.r_max, p.isotropic_stress, kVesselRatio,
                           kAlpha, kMaxCycles, log);
 
   // Step 4: the model, every pair with gap below the tolerance bonded.
@@ -159,6 +189,11 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
                                     p.bond_shear_strength}});
   for (std::size_t i = 0; i < v.size(); ++i) m.particles.add(v.x[i], v.y[i], v.r[i], p.rho_ball);
   for (const auto& [i, j] : find_pairs(m.particles, p.bond_gap)) m.contacts.push(i, j, 0.0, 1, 0);
+  // Step 4b: only the largest bonded cluster is rock. A ball with no bond (a
+  // floater the growth could not fill) or a small cluster bonded only to
+  // itself would be pushed out by the release and ruin the bounding box and
+  // the strips: it is deleted, and the count reported.
+  log.balls_deleted = delete_unbonded(m);
   spatial_sort(m);
 
   // Step 5: remove the vessel and relax.
@@ -193,15 +228,19 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
             {"isotropic_stress_Pa", p.isotropic_stress},
             {"bond_gap_m", p.bond_gap},
             {"seed", p.seed},
+            {"vessel_final_width_m", v.width},
+            {"vessel_final_height_m", v.height},
             {"strip_depth_m", {{"bottom", depths[0]}, {"top", depths[1]},
                                {"left", depths[2]}, {"right", depths[3]}}},
             // continuum density over the vessel: what a continuum would weigh
             {"rho_continuum_kg_m3", p.rho_ball * disk_area / (p.width * p.height)}};
   log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  m.meta["genesis"] = {{"stages", log.steps}, {"radius_scale", log.radius_scale},
+  m.meta["genesis"] = {{"stages", log.steps}, {"vessel_area_factor", log.vessel_area_factor},
+                       {"vessel_width_m", log.vessel_width}, {"vessel_height_m", log.vessel_height},
                        {"floaters_before", log.floaters_before},
                        {"floaters_after", log.floaters_after},
-                       {"floaters_grown", log.floaters_grown}};
+                       {"floaters_grown", log.floaters_grown},
+                       {"balls_deleted_unbonded", log.balls_deleted}};
   if (log_out) *log_out = log;
   return m;
 }

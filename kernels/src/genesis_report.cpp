@@ -1,6 +1,7 @@
 // Boundary strips, stress measure and packing report of the BPM.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "bpm/boundary.hpp"
 #include "bpm/genesis.hpp"
@@ -14,7 +15,7 @@ namespace {
 // coordinate along the side, `out` the outward coordinate (sign folded in),
 // `edge` the side's position in `out`. The side is cut into bins a quarter
 // of the smallest radius wide; in each bin the ball reaching furthest out is
-// the exposed one. Bins closer than half the smallest radius to the ends are
+// the exposed one. Bins closer than the largest radius to the ends are
 // left out: there only a ball of the neighbouring side reaches, tangentially.
 double exposed_gap(const std::vector<double>& along, const std::vector<double>& out,
                    const std::vector<double>& r, double lo, double hi, double edge) {
@@ -33,9 +34,14 @@ double exposed_gap(const std::vector<double>& along, const std::vector<double>& 
       if (h > reach[b]) { reach[b] = h; who[b] = i; }
     }
   }
+  // a ball of the neighbouring side may stick out of that side by up to half
+  // its radius (genesis step 3), so the ends left out are one largest radius
+  double r_max = 0.0;
+  for (double ri : r) r_max = std::max(r_max, ri);
+  const double end = std::max(0.5 * r_min, r_max);
   double gap = 0.0;
   for (std::size_t b = 0; b < nb; ++b)
-    if (reach[b] > -kInf && lo + b * bin > lo + 0.5 * r_min && lo + b * bin < hi - 0.5 * r_min) gap = std::max(gap, edge - (out[who[b]] + r[who[b]]));
+    if (reach[b] > -kInf && lo + b * bin > lo + end && lo + b * bin < hi - end) gap = std::max(gap, edge - (out[who[b]] + r[who[b]]));
   return gap;
 }
 
@@ -51,7 +57,16 @@ std::vector<double> assign_bpm_strips(Model& m, double min_depth) {
   auto& p = m.particles;
   const Box b = bounding_box(p);
   // a hair beyond the deepest exposed ball, so that it is inside its strip
-  auto depth = [&](double g) { return std::max(min_depth, g * (1.0 + 1e-9) + 1e-12); };
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double cap = std::max(min_depth, 4.0 * r_max);
+  auto depth = [&](double g) {
+    const double want = std::max(min_depth, g * (1.0 + 1e-9) + 1e-12);
+    if (want > cap)
+      std::fprintf(stderr, "strips: a side wants a %.3g mm deep strip (an exposed ball that far in); capped at %.3g mm\n",
+                   want * 1e3, cap * 1e3);
+    return std::min(cap, want);
+  };
   const std::vector<double> d = {
       depth(exposed_gap(p.x, negated(p.y), p.radius, b.xmin, b.xmax, -b.ymin)),
       depth(exposed_gap(p.x, p.y, p.radius, b.xmin, b.xmax, b.ymax)),
@@ -139,11 +154,19 @@ json bpm_packing_report(const Model& m, const GenesisLog& log) {
   r["residual_stress_Pa"] = {{"whole", {{"xx", s_all[0]}, {"yy", s_all[1]}, {"xy", s_all[2]}}},
                              {"centre", {{"xx", s_mid[0]}, {"yy", s_mid[1]}, {"xy", s_mid[2]}}},
                              {"definition", "(1/A) sum_c f_c (x) d_c over contacts, compression positive"}};
-  const double vessel = m.meta.at("width_m").get<double>() * m.meta.at("height_m").get<double>();
+  // the vessel after the wall servo of step 2 (the nominal W H before it)
+  const double vessel = m.meta.contains("vessel_final_width_m")
+                            ? m.meta.at("vessel_final_width_m").get<double>() *
+                                  m.meta.at("vessel_final_height_m").get<double>()
+                            : m.meta.at("width_m").get<double>() * m.meta.at("height_m").get<double>();
   double disk_area = 0.0;
   for (double ri : p.radius) disk_area += kPi * ri * ri;
   r["porosity_vessel"] = 1.0 - disk_area / vessel;
-  r["porosity_vessel_definition"] = "1 - (sum of disk areas) / (vessel area W H)";
+  r["porosity_vessel_definition"] =
+      "1 - (sum of disk areas) / (vessel area after the isotropic-stress wall servo)";
+  r["balls_deleted_unbonded"] = m.meta.contains("genesis")
+                                    ? m.meta["genesis"].value("balls_deleted_unbonded", 0)
+                                    : 0;
   json bf = json::object();
   for (const char* g : {"bottom", "top", "left", "right"}) {
     const bool horizontal = std::string(g) == "bottom" || std::string(g) == "top";
@@ -157,6 +180,7 @@ json bpm_packing_report(const Model& m, const GenesisLog& log) {
   };
   add("floater_fraction", floater_fraction, "1");
   add("radius_min", rmin, "m");
+  add("radius_below_range", static_cast<double>(below), "1");
   add("radius_max", rmax, "m");
   add("porosity_vessel", r["porosity_vessel"], "1");
   add("residual_stress_centre_xx", s_mid[0], "Pa");

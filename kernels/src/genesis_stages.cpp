@@ -1,5 +1,6 @@
 // Genesis steps 1b-3 on the vessel (see genesis.hpp).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,45 +23,48 @@ void grow_to_full_size(Vessel& v, const std::vector<double>& full, long steps, d
   }
 }
 
-namespace {
-void scale_radii(Vessel& v, double factor) {
-  for (auto& r : v.r) r *= factor;
-}
-}  // namespace
-
-// Step 2: a servo on the radii. Every step all radii are scaled by
-//   1 + g (sigma0 - sigma) / M,   M = kn / t,
-// where sigma is the mean contact stress of the assembly (the wall stress
-// lags by a wave crossing of the vessel, which made the servo hunt) and M the order of d sigma / d ln r of
-// a linear-contact assembly (Z phi kn / (pi t) with Z ~ 4). The gain g = 0.5
-// and the cap of 1e-4 per step keep the servo slower than the assembly's
-// response, so it does not overshoot. It stops when sigma is within 10 % of
-// sigma0 (Potyondy & Cundall's tolerance) and the force ratio is below tol,
-// checked every 50 steps. Returns the product of all factors.
+// Step 2: a servo on the WALLS, as in PFC's genesis: the radii are left as
+// drawn (so every radius stays in [r_min, r_max]) and the right and top walls
+// move. Every step the width and height, and with them every ball centre
+// (affinely: the assembly follows at once instead of after a wave crossing,
+// which let a plain wall servo overshoot by far), are scaled by
+//   1 + g (sigma - sigma0) / M,   M = kn / t,
+// with sigma the xx (for the width) or yy (for the height) contact stress of
+// the assembly, walls included (the wall stress lags by a wave crossing of
+// the vessel, which made a servo hunt), and M the order of d sigma / d ln L
+// of a linear-contact assembly. The gain g = 0.5 and the cap of 1e-4 per
+// step keep the servo slower than the assembly's response. It stops when
+// both stresses are within 10 % of sigma0 (Potyondy & Cundall's tolerance)
+// and the force ratio is below tol, checked every 50 steps; 2000 steps (in
+// all) in the band also end it, since near jamming the assembly creeps for
+// far longer without its stress changing. Returns the area factor of the
+// vessel (final / initial W H).
 double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alpha, long max_cycles,
                                 GenesisLog& log) {
   const double modulus = v.kn / kThickness;
-  double scale = 1.0;
+  const double area0 = v.width * v.height;
   Progress progress("genesis: isotropic stress", max_cycles);
   long k = 0, settled = 0;
   for (; k < max_cycles; ++k) {
     v.step(alpha);
     progress.update(k, static_cast<double>(k));
-    const double s = v.contact_stress();
-    const bool within = std::abs(s - sigma0) <= 0.1 * sigma0;
-    // 2000 steps (in all) in the dead band also end the stage: near jamming the
-    // assembly creeps for far longer without its mean stress changing
+    const double sx = v.contact_stress_xx(), sy = v.contact_stress_yy();
+    const bool within = std::abs(sx - sigma0) <= 0.1 * sigma0 && std::abs(sy - sigma0) <= 0.1 * sigma0;
     settled += within ? 1 : 0;
     if (k % 50 == 49 && within && (v.mean_force_ratio() < tol || settled > 2000)) break;
-    const double f = 1.0 + std::clamp(0.5 * (sigma0 - s) / modulus, -1e-4, 1e-4);
-    scale_radii(v, f);
-    scale *= f;
+    v.stretch(1.0 + std::clamp(0.5 * (sx - sigma0) / modulus, -1e-4, 1e-4),
+              1.0 + std::clamp(0.5 * (sy - sigma0) / modulus, -1e-4, 1e-4));
   }
-  log.steps.push_back({{"stage", "isotropic_stress"}, {"cycles", k + 1}, {"radius_scale", scale},
-                       {"mean_stress_Pa", v.mean_stress()}, {"contact_stress_Pa", v.contact_stress()}, {"stress_xx_Pa", v.stress_xx()},
-                       {"stress_yy_Pa", v.stress_yy()},
+  const double area_factor = v.width * v.height / area0;
+  log.steps.push_back({{"stage", "isotropic_stress"}, {"cycles", k + 1},
+                       {"vessel_width_m", v.width}, {"vessel_height_m", v.height},
+                       {"vessel_area_factor", area_factor},
+                       {"mean_stress_Pa", v.mean_stress()}, {"contact_stress_Pa", v.contact_stress()},
+                       {"contact_stress_xx_Pa", v.contact_stress_xx()},
+                       {"contact_stress_yy_Pa", v.contact_stress_yy()},
+                       {"stress_xx_Pa", v.stress_xx()}, {"stress_yy_Pa", v.stress_yy()},
                        {"mean_force_ratio", v.mean_force_ratio()}});
-  return scale;
+  return area_factor;
 }
 
 namespace {
@@ -93,22 +97,78 @@ std::pair<double, double> cage_centre(const Vessel& v, std::uint32_t i,
   return {px, py};
 }
 
+// Largest disk of radius in [r_lo, r_hi] that touches three balls of `nb`
+// and overlaps none: a vertex of the additively weighted Voronoi diagram of
+// the cage (the point whose surface distance to three neighbours is equal),
+// found by Newton's method from (px, py) for every triple of the 6 nearest
+// neighbours. The compass search of cage_centre stalls on the ridge between
+// two neighbours; this finds the third. Walls are not neighbours (the vessel
+// goes away), but the centre must stay half a radius inside the vessel.
+// Returns {x, y, rho}, rho = 0 if none.
+constexpr double kWallInside = 0.5;  // centre at least half a radius inside the vessel
+std::array<double, 3> touching_three(const Vessel& v, const std::vector<std::uint32_t>& nb,
+                                     double px, double py, double r_lo, double r_hi) {
+  std::vector<std::pair<double, std::uint32_t>> near;
+  for (auto j : nb) near.push_back({std::hypot(v.x[j] - px, v.y[j] - py) - v.r[j], j});
+  const std::size_t k = std::min<std::size_t>(10, near.size());
+  std::partial_sort(near.begin(), near.begin() + k, near.end());
+  std::array<double, 3> best{0.0, 0.0, 0.0};
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = a + 1; b < k; ++b)
+      for (std::size_t c = b + 1; c < k; ++c) {
+        const std::uint32_t id[3] = {near[a].second, near[b].second, near[c].second};
+        double qx = px, qy = py;
+        bool ok = false;
+        for (int it = 0; it < 30; ++it) {
+          double g[3], ux[3], uy[3];
+          for (int m = 0; m < 3; ++m) {
+            const double dx = qx - v.x[id[m]], dy = qy - v.y[id[m]], d = std::hypot(dx, dy);
+            if (d == 0.0) break;
+            g[m] = d - v.r[id[m]]; ux[m] = dx / d; uy[m] = dy / d;
+          }
+          const double f1 = g[0] - g[1], f2 = g[0] - g[2];
+          if (std::abs(f1) + std::abs(f2) < 1e-13) { ok = true; break; }
+          const double a11 = ux[0] - ux[1], a12 = uy[0] - uy[1];
+          const double a21 = ux[0] - ux[2], a22 = uy[0] - uy[2];
+          const double det = a11 * a22 - a12 * a21;
+          if (std::abs(det) < 1e-12) break;
+          double sx = (f1 * a22 - f2 * a12) / det, sy = (a11 * f2 - a21 * f1) / det;
+          const double step = std::hypot(sx, sy), lim = 0.25 * r_hi;
+          if (step > lim) { sx *= lim / step; sy *= lim / step; }
+          qx -= sx; qy -= sy;
+        }
+        if (!ok) continue;
+        const double rho = std::hypot(qx - v.x[id[0]], qy - v.y[id[0]]) - v.r[id[0]];
+        if (rho < r_lo || rho > r_hi || rho <= best[2]) continue;
+        if (std::hypot(qx - px, qy - py) > r_hi) continue;  // stay in the cage
+        if (std::min({qx, v.width - qx, qy, v.height - qy}) < kWallInside * rho) continue;
+        double clear = kInf;  // no other ball may be closer than the three
+        for (auto j : nb) clear = std::min(clear, std::hypot(v.x[j] - qx, v.y[j] - qy) - v.r[j]);
+        if (clear < rho - 1e-12 * r_hi) continue;
+        best = {qx, qy, rho};
+      }
+  return best;
+}
+
 }  // namespace
 
-// Step 3: a floater (fewer than k = `min_contacts` ball-ball contacts) moves
+// Step 3: a floater (fewer than k = `min_contacts` ball-ball contacts) first
+// goes to the vertex of its cage where a disk with radius rho in
+// [r_lo, r_cap - u0] touches three balls (touching_three), and takes the
+// radius rho + u0. Only where its cage has no such vertex, it moves
 // to the centre of the largest empty circle of its cage and takes that
 // circle's radius (precisely: the distance to its 3rd nearest neighbour's
 // surface) plus u0 = 2 r_mean sigma0 t / kn, the typical overlap at
 // sigma0, so that it touches 3 neighbours with contact forces
-// of the size that sigma0 gives; no overlap may exceed u_cap = 1e-2 r_mean. Its radius is capped at r_cap, the top of
-// the radius distribution, and never shrinks. A floater therefore fills its
+// of the size that sigma0 gives; no overlap may exceed u_cap = 1e-2 r_mean. Either way its radius is capped at r_cap, the top of
+// the radius distribution (the vertex may be smaller than the ball, never below r_lo). A floater therefore fills its
 // cage without pushing the cage apart, and the stress stays near sigma0.
 // The floaters are filled one after the other, each seeing the ones filled
-// before it, in up to 3 passes, and the assembly is not cycled afterwards:
+// before it, in up to 5 passes, and the assembly is not cycled afterwards:
 // cycling would knock the filled floaters off their cage centres, where the
 // u0 overlaps hold them, and they would float again. The bonds of step 4 then
 // hold them where they are. Returns 1 (no radius factor of all balls).
-double reduce_floaters(Vessel& v, int min_contacts, double r_cap, double sigma0, double tol,
+double reduce_floaters(Vessel& v, int min_contacts, double r_lo, double r_cap, double sigma0, double tol,
                        double alpha, long max_cycles, GenesisLog& log) {
   auto floaters = [&] {
     const auto c = v.contact_counts();
@@ -124,7 +184,7 @@ double reduce_floaters(Vessel& v, int min_contacts, double r_cap, double sigma0,
   auto list = floaters();
   log.floaters_before = list.size();
   (void)tol; (void)alpha; (void)max_cycles;
-  for (int round = 0; round < 3 && !list.empty() && min_contacts > 0; ++round) {
+  for (int round = 0; round < 5 && !list.empty() && min_contacts > 0; ++round) {
     std::size_t grown = 0;
     for (auto i : list) {
       std::vector<std::uint32_t> nb;  // balls within 4 radii
@@ -142,6 +202,15 @@ double reduce_floaters(Vessel& v, int min_contacts, double r_cap, double sigma0,
       // neighbour by more than u_cap, and leave such a floater floating
       const double r_new = std::min({r_cap, gaps[min_contacts - 1] + u0,
                                      clearance(v, nb, px, py) + u_cap});
+      // the vertex touching three balls, if the cage has one in range:
+      // radius rho + u0, so that the three contacts carry about sigma0
+      const auto t = touching_three(v, nb, px, py, r_lo, r_cap - u0);
+      if (t[2] > 0.0) {
+        v.x[i] = t[0]; v.y[i] = t[1]; v.r[i] = t[2] + u0;
+        v.vx[i] = v.vy[i] = 0.0;
+        ++grown;
+        continue;
+      }
       if (r_new <= v.r[i]) continue;
       v.x[i] = px; v.y[i] = py; v.r[i] = r_new;
       v.vx[i] = v.vy[i] = 0.0;

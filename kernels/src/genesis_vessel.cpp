@@ -27,7 +27,26 @@ void Vessel::rebuild() {
   x_ref_ = x;
   y_ref_ = y;
   r_ref_ = r;
+  affine_ = 0.0;
   stale_ = false;
+}
+
+void Vessel::stretch(double sx, double sy) {
+  double r_max = 0.0;
+  for (double ri : r) r_max = std::max(r_max, ri);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] *= sx; y[i] *= sy;
+  }
+  // the references move with the stretch, so maybe_rebuild sees only the
+  // non-affine motion; a candidate pair (distance < 2 r_max + skin) closes by
+  // at most |s - 1| times its distance, summed here
+  if (x_ref_.size() == x.size())
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      x_ref_[i] *= sx; y_ref_[i] *= sy;
+    }
+  affine_ += std::max(std::abs(sx - 1.0), std::abs(sy - 1.0)) * (2.0 * r_max + skin_);
+  width *= sx;
+  height *= sy;
 }
 
 void Vessel::maybe_rebuild() {
@@ -38,7 +57,7 @@ void Vessel::maybe_rebuild() {
     const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
     worst = std::max(worst, std::sqrt(dx * dx + dy * dy) + std::abs(r[i] - r_ref_[i]));
   }
-  if (2.0 * worst > 0.5 * skin_) rebuild();
+  if (2.0 * worst + affine_ > 0.5 * skin_) rebuild();
 }
 
 void Vessel::step(double alpha) {
@@ -46,7 +65,7 @@ void Vessel::step(double alpha) {
   const std::size_t n = x.size();
   std::fill(fx.begin(), fx.end(), 0.0);
   std::fill(fy.begin(), fy.end(), 0.0);
-  double csum = 0.0, vir = 0.0;
+  double csum = 0.0, vir = 0.0, vxx = 0.0, vyy = 0.0;
   std::size_t ccount = 0;
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const auto i = pi_[k], j = pj_[k];
@@ -59,6 +78,8 @@ void Vessel::step(double alpha) {
     fx[j] += f * dx; fy[j] += f * dy;
     csum += kn * u;
     vir += kn * u * d;
+    vxx += f * dx * dx;
+    vyy += f * dy * dy;
     ++ccount;
   }
   wall_ = {0.0, 0.0, 0.0, 0.0};
@@ -66,10 +87,10 @@ void Vessel::step(double alpha) {
     const double ul = r[i] - x[i], ur = x[i] + r[i] - width;
     const double ub = r[i] - y[i], ut = y[i] + r[i] - height;
     // a wall contact's branch is the ball centre to the wall, r - u
-    if (ul > 0.0) { fx[i] += kn * ul; wall_[0] += kn * ul; csum += kn * ul; vir += kn * ul * (r[i] - ul); ++ccount; }
-    if (ur > 0.0) { fx[i] -= kn * ur; wall_[1] += kn * ur; csum += kn * ur; vir += kn * ur * (r[i] - ur); ++ccount; }
-    if (ub > 0.0) { fy[i] += kn * ub; wall_[2] += kn * ub; csum += kn * ub; vir += kn * ub * (r[i] - ub); ++ccount; }
-    if (ut > 0.0) { fy[i] -= kn * ut; wall_[3] += kn * ut; csum += kn * ut; vir += kn * ut * (r[i] - ut); ++ccount; }
+    if (ul > 0.0) { fx[i] += kn * ul; wall_[0] += kn * ul; csum += kn * ul; vir += kn * ul * (r[i] - ul); vxx += kn * ul * (r[i] - ul); ++ccount; }
+    if (ur > 0.0) { fx[i] -= kn * ur; wall_[1] += kn * ur; csum += kn * ur; vir += kn * ur * (r[i] - ur); vxx += kn * ur * (r[i] - ur); ++ccount; }
+    if (ub > 0.0) { fy[i] += kn * ub; wall_[2] += kn * ub; csum += kn * ub; vir += kn * ub * (r[i] - ub); vyy += kn * ub * (r[i] - ub); ++ccount; }
+    if (ut > 0.0) { fy[i] -= kn * ut; wall_[3] += kn * ut; csum += kn * ut; vir += kn * ut * (r[i] - ut); vyy += kn * ut * (r[i] - ut); ++ccount; }
   }
   // central differences with dt = 1 and m = 8 kn (see the header)
   const double inv_m = 1.0 / (8.0 * kn);
@@ -85,6 +106,8 @@ void Vessel::step(double alpha) {
   }
   contact_sum_ = csum;
   virial_ = vir;
+  virial_xx_ = vxx;
+  virial_yy_ = vyy;
   contact_count_ = ccount;
   unbalanced_sum_ = usum;
   ++steps;

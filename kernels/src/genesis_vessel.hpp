@@ -38,10 +38,17 @@ struct Vessel {
   // p = (1/2A) sum_c f_c . d_c, d the centre-to-contact-partner distance.
   // Unlike the wall stress it carries no delay of a wave crossing the vessel.
   double contact_stress() const { return 0.5 * virial_ / (width * height); }
+  // Its components, Pa: (1/A) sum_c f_x d_x and (1/A) sum_c f_y d_y.
+  double contact_stress_xx() const { return virial_xx_ / (width * height); }
+  double contact_stress_yy() const { return virial_yy_ / (width * height); }
   // Ball-ball contacts (overlap > 0) per ball.
   std::vector<int> contact_counts() const;
   // Gaps (m) from ball i to its candidate neighbours, ascending; walls not included.
   std::vector<double> neighbour_gaps(std::uint32_t i) const;
+  // Stretches the vessel and every ball centre affinely by (sx, sy); radii
+  // are not touched. Geometrically the same as scaling the radii by 1/s,
+  // but the radius distribution stays as drawn.
+  void stretch(double sx, double sy);
   // Candidate pairs within `skin` of touching (i < j, sorted).
   void rebuild();
   void invalidate() { stale_ = true; }
@@ -52,9 +59,10 @@ struct Vessel {
   std::vector<std::uint32_t> pi_, pj_;
   std::vector<double> x_ref_, y_ref_, r_ref_;
   double skin_ = 0.0;
+  double affine_ = 0.0;  // m, bound on pair closing by stretch() since rebuild
   bool stale_ = true;
   std::array<double, 4> wall_{};  // N: left, right, bottom, top
-  double contact_sum_ = 0.0, unbalanced_sum_ = 0.0, virial_ = 0.0;
+  double contact_sum_ = 0.0, unbalanced_sum_ = 0.0, virial_ = 0.0, virial_xx_ = 0.0, virial_yy_ = 0.0;
   std::size_t contact_count_ = 0;
 };
 

@@ -1,6 +1,7 @@
 // Genesis of the BPM on a small vessel: bad input, determinism, packing sanity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -82,7 +83,8 @@ TEST(Genesis, SmallVesselIsDeterministicAndBonded) {
   const auto c = bpm::build_bpm(bpm::GenesisParams::from_json(j));
   EXPECT_NE(a.particles.x, c.particles.x);
   const auto r = bpm::bpm_packing_report(a, log);
-  EXPECT_EQ(r["n_particles"].get<std::size_t>(), p.particle_count());
+  EXPECT_EQ(r["n_particles"].get<std::size_t>() + r["balls_deleted_unbonded"].get<std::size_t>(),
+            p.particle_count());
   EXPECT_GT(r["coordination_number"].get<double>(), 3.0);
   EXPECT_LT(r["porosity"].get<double>(), 0.25);
   for (const char* g : {"bottom", "top", "left", "right"}) EXPECT_GT(a.members(g).size(), 0u) << g;
@@ -91,4 +93,52 @@ TEST(Genesis, SmallVesselIsDeterministicAndBonded) {
   EXPECT_LT(std::abs(s[0]) + std::abs(s[1]), 0.1 * p.isotropic_stress);
   std::remove(fa.c_str());
   std::remove(fb.c_str());
+}
+
+// A 60 x 60 mm vessel (about 2,200 disks, one second): the genesis keeps the
+// drawn radii (the isotropic stress is installed by the walls), fills the
+// floaters, and keeps its boundary strips a few diameters deep at most.
+TEST(Genesis, SquareVesselRadiiFloatersStrips) {
+  auto j = small_params();
+  j["width_m"] = 0.06;
+  j["height_m"] = 0.06;
+  j["seed"] = 1;
+  const auto p = bpm::GenesisParams::from_json(j);
+  bpm::GenesisLog log;
+  auto m = bpm::build_bpm(p, &log);
+  const auto& r = m.particles.radius;
+  ASSERT_GT(r.size(), 2000u);
+  // (a) every radius in [r_min, r_max]
+  const auto [lo, hi] = std::minmax_element(r.begin(), r.end());
+  EXPECT_GE(*lo, p.r_min);
+  EXPECT_LE(*hi, p.r_max);
+  const auto rep = bpm::bpm_packing_report(m, log);
+  EXPECT_EQ(rep["radius_histogram"]["below_range"].get<std::size_t>(), 0u);
+  EXPECT_EQ(rep["radius_histogram"]["above_range"].get<std::size_t>(), 0u);
+  // (b) floaters (fewer than 3 bonds) at most 1 %
+  EXPECT_LE(rep["floater_fraction"].get<double>(), 0.01);
+  // (c) release deletes only a few unbonded balls, and no strip is deeper
+  // than two largest diameters
+  EXPECT_LE(log.balls_deleted, r.size() / 100);
+  for (const char* g : {"bottom", "top", "left", "right"}) {
+    const double d = m.meta["strip_depth_m"][g].get<double>();
+    EXPECT_LE(d, 4.0 * p.r_max) << g;
+    EXPECT_GE(d, p.strip_depth) << g;
+  }
+  // the bounding box stays within a radius of the vessel the servo left
+  const auto b = bpm::bounding_box(m.particles);
+  EXPECT_LT(b.width(), log.vessel_width + p.r_max);
+  EXPECT_LT(b.height(), log.vessel_height + p.r_max);
+}
+
+// An outlier ball far below the specimen must not turn the bottom strip into
+// a slab: the depth is capped at two largest diameters.
+TEST(Genesis, StripDepthIsCappedAgainstAnOutlier) {
+  auto j = small_params();
+  const auto p = bpm::GenesisParams::from_json(j);
+  auto m = bpm::build_bpm(p);
+  const auto b = bpm::bounding_box(m.particles);
+  m.particles.add(0.5 * (b.xmin + b.xmax), b.ymin - 0.05, p.r_min, p.rho_ball);
+  const auto d = bpm::assign_bpm_strips(m, p.strip_depth);
+  for (double di : d) EXPECT_LE(di, 4.0 * p.r_max);
 }

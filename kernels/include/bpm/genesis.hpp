@@ -5,10 +5,13 @@
 //      without overlap at half size inside a rectangular vessel, then grown
 //      to full size and cycled to equilibrium without friction. N follows
 //      from the target porosity: N = (1 - n) W H / (pi <r^2>);
-//   2. install a low isotropic stress sigma0 by scaling all radii together;
-//   3. reduce floaters (balls with fewer than 3 ball-ball contacts) by
-//      growing them, within r_max, until they touch 3 neighbours;
-//   4. bond every pair whose gap is below the bond gap tolerance;
+//   2. install a low isotropic stress sigma0 by a servo on the walls (the
+//      radii stay as drawn, in [r_min, r_max]); the vessel grows;
+//   3. reduce floaters (balls with fewer than 3 ball-ball contacts): each
+//      moves to a point of its cage where a disk with radius in
+//      [r_min, r_max] touches 3 balls, and takes that radius;
+//   4. bond every pair whose gap is below the bond gap tolerance, and delete
+//      every ball outside the largest bonded cluster (reported);
 //   5. remove the vessel and relax to static equilibrium (relax.hpp).
 //
 // The vessel walls are four frictionless straight segments (the sides of the
@@ -47,9 +50,11 @@ struct GenesisParams {
 // What the genesis did, for the packing report.
 struct GenesisLog {
   json steps = json::array();  // one entry per stage: name, cycles, ratio, stress
-  double radius_scale = 1.0;   // final radius / drawn radius (step 2)
+  // step 2 moves the walls: final vessel and its area / (W H)
+  double vessel_area_factor = 1.0, vessel_width = 0.0, vessel_height = 0.0;
   std::size_t floaters_grown = 0;
   std::size_t floaters_before = 0, floaters_after = 0;  // by contacts, steps 3
+  std::size_t balls_deleted = 0;  // step 4b: outside the largest bonded cluster
   double seconds = 0.0;
 };
 
@@ -72,7 +77,9 @@ class Rng {
 // of the bounding box is below the strip depth. The depth of each side is at
 // least `min_depth` and deep enough to hold every ball exposed to that side
 // (seen from outside along the side's normal), so no boundary ball is left
-// out. Returns the depth used per side {bottom, top, left, right}, m.
+// out. A depth is never more than max(min_depth, 2 largest diameters): an
+// outlier ball must not turn a strip into a slab. Returns the depth used per
+// side {bottom, top, left, right}, m.
 std::vector<double> assign_bpm_strips(Model& m, double min_depth);
 
 // Packing report of the BPM (adds to packing_report): radius histogram,
