@@ -137,8 +137,12 @@ json closure_report(const std::vector<CompressionPoint>& joint,
       if (std::abs(stress[k] - s) < std::abs(stress[best] - s)) best = k;
     return best;
   };
+  std::vector<std::size_t> reported;  // one metric per schedule point, and only in range
   for (double s : {1e6, 5e6, 17.5e6, 25e6, 80e6, 120e6}) {
+    if (s < stress.front() * 0.999 || s > stress.back() * 1.001) continue;
     const auto k = at(s);
+    if (std::find(reported.begin(), reported.end(), k) != reported.end()) continue;
+    reported.push_back(k);
     char tag[32];
     std::snprintf(tag, sizeof tag, "%gMPa", std::round(stress[k] / 1e5) / 10.0);
     metrics.push_back({{"name", std::string("static_stiffness_") + tag},

@@ -368,6 +368,7 @@ properties:
       case:
         description: Packing (kind bpm) whose microproperties the jointed specimen uses.
         type: string
+        default: bpm
       width_m: {description: Jointed specimen width., unit: m, type: number, exclusiveMinimum: 0, maximum: 10}
       height_m:
         description: >

@@ -45,7 +45,8 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
 
 
 def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
-    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin)})
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False}})
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, stub)
     check_study(tmp_path)
 
@@ -68,7 +69,8 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
 
 def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, write_yaml):
     (stub_bin / "packing").write_text("#!/bin/sh\necho 'error: params field kind' >&2\nexit 2\n")
-    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin)})
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False}})
     result = run_snakemake(tmp_path, "--cores", "1", "--configfile", QUICK, stub, check=False)
     assert result.returncode != 0
     logs = list((tmp_path / "results" / "quick" / "packing").glob("*/log"))

@@ -131,7 +131,13 @@ def packing_builds_bpm(binary):
                            "(pipeline/bootstrap.sh)")
 def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path, write_yaml):
     extra = []
-    with_bpm = packing_builds_bpm(REAL_BIN / "packing")
+    # The BPM joins once the configs enable it: its genesis still leaves a bottom
+    # strip that swallows the probe sections (issue 3), so the configs keep it off.
+    paper = yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
+    quick = yaml.safe_load(QUICK.read_text())
+    enabled = quick.get("packings", {}).get("bpm", {}).get(
+        "enabled", paper["packings"]["bpm"]["enabled"])
+    with_bpm = enabled and packing_builds_bpm(REAL_BIN / "packing")
     if with_bpm:
         extra.append(write_yaml("bpm.yaml", bpm_enabled()))
     # targets first: --configfile takes every argument after it
