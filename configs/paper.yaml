@@ -75,7 +75,10 @@ resolution:
 
 # Waves across the compressed joint (issue 6, Sect. 3-4; pipeline/rules/joint.smk).
 joint:
-  enabled: true
+  # Off at paper size until the joint wave series has been validated there (its
+  # genesis, 18 compression increments on two 45k-ball specimens and six wave
+  # pairs have not yet been run at full size); the quick config runs it in CI.
+  enabled: false
   case: bpm
   width_m: 0.09
   # Taller than the paper's 0.6 m so the reflected wave's echo off the held bottom strip

@@ -20,6 +20,7 @@ waves:
 # (wavelength 70 mm, the paper's 280 mm scaled like the specimen), the reflected section
 # 30 mm below the joint. Not a physics result (the windows overlap the bottom echo).
 joint:
+  enabled: true
   width_m: 0.02
   height_m: 0.12
   compression: {stress_min_Pa: 1.0e+6, stress_max_Pa: 2.5e+7, n_increments: 4,
