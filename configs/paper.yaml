@@ -32,7 +32,11 @@ packings:
   # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
   bpm:
     kind: bpm
-    # Off until `packing` accepts kind "bpm" (the genesis is being written); then set true.
+    # Off for now. `packing` builds it (genesis.hpp) and its quick-config stages take
+    # about 30 s, but switching it on also turns on the joint stages (joint.case: bpm), and
+    # at the quick config the joint compress run.json holds duplicate metric names
+    # (static_stiffness_25MPa, joint_contacts_25MPa), which the results DB rejects.
+    # Set true once that is fixed.
     enabled: false
     ks_over_kn: 0.4
     rho_ball_kg_m3: 3150.0
