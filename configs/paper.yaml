@@ -32,11 +32,9 @@ packings:
   # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
   bpm:
     kind: bpm
-    # Off for now. `packing` builds it (genesis.hpp) and its quick-config stages take
-    # about 30 s, but switching it on also turns on the joint stages (joint.case: bpm), and
-    # at the quick config the joint compress run.json holds duplicate metric names
-    # (static_stiffness_25MPa, joint_contacts_25MPa), which the results DB rejects.
-    # Set true once that is fixed.
+    # Off until the full-size specimen meets its porosity target (README, Status): the
+    # genesis gives radii in range, 0.3 % floaters and capped strips, but 16.1 % porosity
+    # (target 14.3 %). Switched on, the quick pipeline passes (147 s wall in all, 2 cores).
     enabled: false
     ks_over_kn: 0.4
     rho_ball_kg_m3: 3150.0
