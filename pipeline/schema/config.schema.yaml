@@ -356,59 +356,373 @@ properties:
         default: 0
 
   joint:
-    description: >
-      Waves across the compressed joint (issue 6; Sect. 2.8, 3-4; pipeline/rules/joint.smk):
-      the joint's own packing, compress mode joint, dynamic-inject mode joint per stress,
-      extract-waves mode joint, fit-ddt, Figs. 16-21. Defaults in configs/paper.yaml.
+    description: 'Waves across the compressed joint (issue 6; Sect. 2.8, 3-4; pipeline/rules/joint.smk):
+      the joint''s own packing, compress mode joint, dynamic-inject mode joint per stress, extract-waves
+      mode joint, fit-ddt, Figs. 16-21. Defaults in configs/paper.yaml.
+
+      '
     type: object
     additionalProperties: false
     default: {}
     properties:
-      enabled: {description: Run the joint stages., type: boolean, default: true}
+      enabled:
+        description: Run the joint stages.
+        type: boolean
+        default: false
       case:
         description: Packing (kind bpm) whose microproperties the jointed specimen uses.
         type: string
         default: bpm
-      width_m: {description: Jointed specimen width., unit: m, type: number, exclusiveMinimum: 0, maximum: 10}
-      height_m:
-        description: >
-          Jointed specimen height (the paper's is 0.6; see joint.smk for why the
-          study uses a taller one: the bottom strip's echo of the reflected wave).
+      width_m:
+        description: Jointed specimen width.
         unit: m
         type: number
         exclusiveMinimum: 0
         maximum: 10
+        default: 0.09
+      height_m:
+        description: 'Jointed specimen height (the paper''s is 0.6; see joint.smk for why the study uses
+          a taller one: the bottom strip''s echo of the reflected wave).
+
+          '
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.8
       cut:
         description: cut_joint parameters (kernels/include/bpm/joint.hpp, JointParams).
         type: object
+        default:
+          height_fraction: 0.5
+          band_half_width_m: 0.0
+          wall_gap_m: 0.00133
+          d_ki: 0.01
+          d_kf: 1.0
+          d_radius: 0.1
+          friction: 0.5
+        additionalProperties: false
+        properties:
+          height_fraction:
+            description: Joint position as a fraction of the specimen height.
+            unit: '1'
+            type: number
+            minimum: 0.05
+            maximum: 0.95
+            default: 0.5
+          band_half_width_m:
+            description: Balls with centres closer than this to the joint line are deleted first.
+            unit: m
+            type: number
+            minimum: 0.0
+            maximum: 1.0
+            default: 0.0
+          wall_gap_m:
+            description: A ball is a wall ball when its surface is within this of the other half.
+            unit: m
+            type: number
+            minimum: 1.0e-09
+            maximum: 1.0
+            default: 0.00133
+          d_ki:
+            description: Initial joint stiffness as a fraction of the rock's (Fig. 8).
+            unit: '1'
+            type: number
+            minimum: 1.0e-09
+            maximum: 1.0
+            default: 0.01
+          d_kf:
+            description: Final joint stiffness as a fraction of the rock's (Fig. 8).
+            unit: '1'
+            type: number
+            minimum: 1.0e-09
+            maximum: 1.0
+            default: 1.0
+          d_radius:
+            description: Overlap that triggers hardening, as a fraction of the smaller radius.
+            unit: '1'
+            type: number
+            minimum: 0.0
+            maximum: 1.0
+            default: 0.1
+          friction:
+            description: Mohr-Coulomb friction coefficient of joint contacts.
+            unit: '1'
+            type: number
+            minimum: 0.0
+            maximum: 10.0
+            default: 0.5
       compression:
-        description: >
-          Static schedule of compress mode joint (JointCompressParams keys); the wave
-          stresses are added to its required_Pa.
+        description: 'Static schedule of compress mode joint (JointCompressParams keys); the wave stresses
+          are added to its required_Pa.
+
+          '
         type: object
+        default:
+          stress_min_Pa: 500000.0
+          stress_max_Pa: 120000000.0
+          n_increments: 12
+          equilibrium_ratio: 0.0001
+          max_steps_per_increment: 200000
+          damping: 0.7
+        additionalProperties: false
+        properties:
+          stress_min_Pa:
+            description: First normal stress of the schedule.
+            unit: Pa
+            type: number
+            minimum: 1.0
+            maximum: 10000000000.0
+            default: 500000.0
+          stress_max_Pa:
+            description: Last normal stress of the schedule.
+            unit: Pa
+            type: number
+            minimum: 1.0
+            maximum: 10000000000.0
+            default: 120000000.0
+          n_increments:
+            description: Geometrically spaced stresses between min and max (denser at low stress).
+            unit: '1'
+            type: integer
+            minimum: 2
+            maximum: 10000
+            default: 12
+          equilibrium_ratio:
+            description: 'Static equilibrium: mean unbalanced / mean contact force below this.'
+            unit: '1'
+            type: number
+            minimum: 1.0e-12
+            maximum: 0.1
+            default: 0.0001
+          max_steps_per_increment:
+            description: Relaxation steps allowed per increment.
+            unit: '1'
+            type: integer
+            minimum: 100
+            maximum: 100000000
+            default: 200000
+          damping:
+            description: PFC local damping of the relaxation.
+            unit: '1'
+            type: number
+            minimum: 0.0
+            maximum: 0.99
+            default: 0.7
+          required_Pa:
+            description: Stresses always in the schedule (the wave stresses are added).
+            unit: Pa
+            type: array
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 10000000000.0
+            default: []
       stresses_Pa:
         description: Normal stresses at which the wave is injected.
         unit: Pa
         type: array
         minItems: 1
-        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10}
-      frequency_Hz: {description: Ricker central frequency., unit: Hz, type: number, exclusiveMinimum: 0}
-      amplitude_m_s: {description: Peak strip velocity (Eq. 10, 0.1 MPa / (rho c_p))., unit: m/s, type: number, exclusiveMinimum: 0}
-      shift_periods: {description: Ricker shift t0 in periods., unit: "1", type: number, minimum: 0.5}
-      duration_height_factor: {description: "Recorded time: 2 t0 + factor * height / c_p.", unit: "1", type: number, exclusiveMinimum: 0}
-      input_height_m: {description: Input section above the bottom., unit: m, type: number, minimum: 0}
-      reflected_offset_m: {description: Reflected section below the joint (paper 0.135)., unit: m, type: number, exclusiveMinimum: 0}
-      top_offset_m: {description: Transmitted section below the specimen top., unit: m, type: number, minimum: 0}
-      record_every: {description: Timesteps between samples., unit: "1", type: integer, minimum: 1}
-      snapshot_half_band_m: {description: "Fig. 16: balls within this of the joint line.", unit: m, type: number, minimum: 0}
-      c_p_m_s: {description: "Absorbing c_p when joint.case's calibration does not run (packing disabled).", unit: m/s, type: number, exclusiveMinimum: 0}
-      c_s_m_s: {description: Absorbing c_s in the same case., unit: m/s, type: number, exclusiveMinimum: 0}
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 10000000000.0
+        default:
+        - 1000000.0
+        - 5000000.0
+        - 17500000.0
+        - 25000000.0
+        - 80000000.0
+        - 120000000.0
+      frequency_Hz:
+        description: Ricker central frequency.
+        unit: Hz
+        type: number
+        exclusiveMinimum: 0
+        default: 15000
+        maximum: 100000000.0
+      amplitude_m_s:
+        description: Peak strip velocity (Eq. 10
+        0.1 MPa / (rho c_p)).: null
+        unit: m/s
+        type: number
+        exclusiveMinimum: 0
+        default: 0.0088
+        maximum: 100.0
+      shift_periods:
+        description: Ricker shift t0 in periods.
+        unit: '1'
+        type: number
+        minimum: 0.5
+        default: 1.5
+        maximum: 100.0
+      duration_height_factor:
+        description: 'Recorded time: 2 t0 + factor * height / c_p.'
+        unit: '1'
+        type: number
+        exclusiveMinimum: 0
+        default: 1.3
+        maximum: 100.0
+      input_height_m:
+        description: Input section above the bottom.
+        unit: m
+        type: number
+        minimum: 0
+        default: 0.006
+        maximum: 10.0
+      reflected_offset_m:
+        description: Reflected section below the joint (paper 0.135).
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        default: 0.135
+        maximum: 10.0
+      top_offset_m:
+        description: Transmitted section below the specimen top.
+        unit: m
+        type: number
+        minimum: 0
+        default: 0.006
+        maximum: 10.0
+      record_every:
+        description: Timesteps between samples.
+        unit: '1'
+        type: integer
+        minimum: 1
+        default: 2
+        maximum: 1000000
+      snapshot_half_band_m:
+        description: 'Fig. 16: balls within this of the joint line.'
+        unit: m
+        type: number
+        minimum: 0
+        default: 0.02
+        maximum: 10.0
+      c_p_m_s:
+        description: Absorbing c_p when joint.case's calibration does not run (packing disabled).
+        unit: m/s
+        type: number
+        exclusiveMinimum: 0
+        default: 4191.0
+        maximum: 100000.0
+      c_s_m_s:
+        description: Absorbing c_s in the same case.
+        unit: m/s
+        type: number
+        exclusiveMinimum: 0
+        default: 2560.0
+        maximum: 100000.0
       transition:
         description: Static -> dynamic transition (TransitionSettings, kernels/include/bpm/joint_dynamic.hpp).
         type: object
-      window_pre_periods: {description: Extraction window start before the expected peak, in periods., unit: "1", type: number, exclusiveMinimum: 0}
-      window_length_periods: {description: Extraction window length, in periods., unit: "1", type: number, exclusiveMinimum: 0}
-      taper: {description: Tukey taper fraction (Sect. 4 5 %)., unit: "1", type: number, minimum: 0, maximum: 1}
-      pad_factor: {description: FFT zero-padding factor., unit: "1", type: integer, minimum: 1}
-      f_max_Hz: {description: Highest frequency written., unit: Hz, type: number, exclusiveMinimum: 0}
-      band_fraction: {description: "fit-ddt band: |I| above this fraction of its maximum.", unit: "1", type: number, exclusiveMinimum: 0, maximum: 0.99}
+        default:
+          mass_scale_start: 100.0
+          stages: 5
+          steps_per_stage: 400
+          damping: 0.7
+          decay_steps: 1000
+          quiet_steps: 400
+          quiet_fraction: 0.01
+          max_rounds: 12
+        additionalProperties: false
+        properties:
+          mass_scale_start:
+            description: Mass factor at the start of the static-to-dynamic transition.
+            unit: '1'
+            type: number
+            minimum: 1.0
+            maximum: 1000000.0
+            default: 100.0
+          stages:
+            description: Stages over which the mass factor returns to 1.
+            unit: '1'
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 5
+          steps_per_stage:
+            description: Damped steps per stage.
+            unit: '1'
+            type: integer
+            minimum: 1
+            maximum: 10000000
+            default: 400
+          damping:
+            description: Local damping during the transition.
+            unit: '1'
+            type: number
+            minimum: 0.0
+            maximum: 0.99
+            default: 0.7
+          decay_steps:
+            description: Steps over which the damping decays to zero.
+            unit: '1'
+            type: integer
+            minimum: 0
+            maximum: 10000000
+            default: 1000
+          quiet_steps:
+            description: Undamped steps before the quiet check.
+            unit: '1'
+            type: integer
+            minimum: 0
+            maximum: 10000000
+            default: 400
+          quiet_fraction:
+            description: Quiet when the RMS ball velocity is below this fraction of the pulse amplitude.
+            unit: '1'
+            type: number
+            minimum: 1.0e-09
+            maximum: 1.0
+            default: 0.01
+          max_rounds:
+            description: Damped rounds tried before the run is refused.
+            unit: '1'
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 12
+      window_pre_periods:
+        description: Extraction window start before the expected peak
+        in periods.: null
+        unit: '1'
+        type: number
+        exclusiveMinimum: 0
+        default: 0.9
+        maximum: 100.0
+      window_length_periods:
+        description: Extraction window length
+        in periods.: null
+        unit: '1'
+        type: number
+        exclusiveMinimum: 0
+        default: 1.8
+        maximum: 100.0
+      taper:
+        description: Tukey taper fraction (Sect. 4 5 %).
+        unit: '1'
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.05
+      pad_factor:
+        description: FFT zero-padding factor.
+        unit: '1'
+        type: integer
+        minimum: 1
+        default: 8
+        maximum: 64
+      f_max_Hz:
+        description: Highest frequency written.
+        unit: Hz
+        type: number
+        exclusiveMinimum: 0
+        default: 60000
+        maximum: 100000000.0
+      band_fraction:
+        description: 'fit-ddt band: |I| above this fraction of its maximum.'
+        unit: '1'
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.99
+        default: 0.1

@@ -26,6 +26,8 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
     results = workdir / "results" / "quick"
     con = sqlite3.connect(results / "results.sqlite")
     stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
+    # the joint chain (joint.smk) has its own joint_* stages, checked by the real-build test
+    stages = {k: v for k, v in stages.items() if not k.startswith("joint_")}
     # plus one "resolution" summary per packing (resolution.smk)
     assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
                       "resolution": n_cases}
@@ -85,7 +87,12 @@ def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, 
 def test_quick_pipeline_with_real_executables(tmp_path):
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, timeout=900)
     con = check_study(tmp_path)
-    for (value,) in con.execute("SELECT value FROM metrics WHERE name LIKE 'c_p_%'"):
+    for (value,) in con.execute(
+            "SELECT value FROM metrics WHERE name IN ('c_p_peak', 'c_p_xcorr', 'c_p_mean')"):
         assert 1000.0 < value < 10000.0, "implausible P-wave speed"
+    # the quick config runs the joint chain too: one DDT fit per wave stress
+    joint = yaml.safe_load(QUICK.read_text())["joint"]
+    fits = con.execute("SELECT COUNT(*) FROM runs WHERE stage = 'joint_ddt'").fetchone()[0]
+    assert fits == len(joint["stresses_Pa"])
     again = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
     assert NOTHING_TO_DO in again.stdout + again.stderr
