@@ -1,6 +1,7 @@
 // The contact force kernel of the step loop (internal to the library).
 #pragma once
 #include <cmath>
+#include <cstdint>
 
 #include "bpm/laws.hpp"
 
@@ -10,6 +11,34 @@ namespace bpm::detail {
 struct PairForce {
   double fx, fy, mi, mj;
 };
+
+// What the kernel reads of one ball.
+struct BallState {
+  double x, y, vx, vy, omega, radius;
+};
+
+// One contact between balls a (= i) and b (= j), given their states: the
+// geometry of the contact, then the law, then the forces in the global frame.
+template <class Law>
+[[gnu::always_inline]] inline PairForce pair_force(const Law& law, const BallState& a,
+                                                   const BallState& b, double dt,
+                                                   double& shear, std::uint8_t& bonded) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double inv_d = 1.0 / d;
+  const double nx = dx * inv_d, ny = dy * inv_d;
+  const double u = a.radius + b.radius - d;
+  const double li = a.radius - 0.5 * u, lj = b.radius - 0.5 * u;  // centre to contact point
+  // relative velocity of j w.r.t. i at the contact point, along t = (-ny, nx)
+  const double vt =
+      -(b.vx - a.vx) * ny + (b.vy - a.vy) * nx - b.omega * lj - a.omega * li;
+  const ContactGeometry g{u, a.radius < b.radius ? a.radius : b.radius, vt, dt};
+  const ContactResponse r = law.force(g, ContactHistory{shear, bonded != 0});
+  shear = r.next.shear_force;
+  bonded = r.next.bonded;
+  const double fs = r.next.shear_force, fn = r.normal_force;
+  return {-fn * nx - fs * ny, -fn * ny + fs * nx, li * fs, lj * fs};
+}
 
 // Everything the kernel reads, as raw pointers for the inner loop.
 struct ContactKernel {
@@ -21,37 +50,14 @@ struct ContactKernel {
   const ContactLaw* laws;
   double dt;
 
+  BallState ball(std::uint32_t q) const {
+    return {x[q], y[q], vx[q], vy[q], omega[q], radius[q]};
+  }
   // Contact k between balls i and cj[k], with a known law type.
   template <class Law>
-  [[gnu::always_inline]] inline PairForce eval(const Law& law, std::uint32_t i,
-                                               std::size_t k) const {
-    // signed indices: what vector gathers take
-    const auto j = static_cast<std::int32_t>(cj[k]);
-    const auto ii = static_cast<std::int32_t>(i);
-    return eval_pair(law, ii, j, k);
+  PairForce eval(const Law& law, std::uint32_t i, std::size_t k) const {
+    return pair_force(law, ball(i), ball(cj[k]), dt, shear[k], bonded[k]);
   }
-
-  template <class Law>
-  [[gnu::always_inline]] inline PairForce eval_pair(const Law& law, std::int32_t i,
-                                                    std::int32_t j, std::size_t k) const {
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double inv_d = 1.0 / d;
-    const double nx = dx * inv_d, ny = dy * inv_d;
-    const double ri = radius[i], rj = radius[j];
-    const double u = ri + rj - d;
-    const double li = ri - 0.5 * u, lj = rj - 0.5 * u;  // centre to contact point
-    // relative velocity of j w.r.t. i at the contact point, along t = (-ny, nx)
-    const double vt =
-        -(vx[j] - vx[i]) * ny + (vy[j] - vy[i]) * nx - omega[j] * lj - omega[i] * li;
-    const ContactGeometry g{u, ri < rj ? ri : rj, vt, dt};
-    const ContactResponse r = law.force(g, ContactHistory{shear[k], bonded[k] != 0});
-    shear[k] = r.next.shear_force;
-    bonded[k] = r.next.bonded;
-    const double fs = r.next.shear_force, fn = r.normal_force;
-    return {-fn * nx - fs * ny, -fn * ny + fs * nx, li * fs, lj * fs};
-  }
-
   // Any law, chosen per contact from the law table.
   PairForce operator()(std::uint32_t i, std::size_t k) const {
     const ContactLaw& law = laws[law_id[k]];

@@ -1,29 +1,31 @@
 // Why the fused band sweep gives the same result as separate force and
-// integration loops: contacts are sorted by i with i < j, so every contact of
-// ball q has i <= q. Sweeping balls in increasing order, once the contacts
+// integration loops: contacts are stored band by band with i < j, so every
+// contact of ball q has i <= q. Sweeping balls in increasing order, once the contacts
 // of band [b, e) are computed, every contact of every ball in the band is
 // known, and no contact computed later (all with i >= e) reads a ball of the
 // band. Each ball therefore moves only after every force that reads its old
 // state is computed. Contacts whose j lies in a later chunk (seams) are
 // computed first, so chunks can be swept by different threads.
 //
-// Bytes: forces are summed into a small per-chunk ring that stays in L1/L2,
-// so per step a contact streams j, its shear force and two flags (~22 B) and
-// a ball streams its state once (~125 B); nothing per contact is written back
-// but the shear force.
+// Layout (band_layout.hpp): contacts are stored band by band and, inside a
+// band, by slot, so the kernel reads ball states as windows, not gathers
+// (contact_staging.hpp). Each contact force is written once to a per-chunk
+// buffer (L2-sized); each ball then sums its contacts as j and as i from it
+// through index lists, and the band is advanced in one vector loop.
 //
 // Determinism: each contact force is computed once, and each ball sums its
-// seam contacts, then its other contacts, in contact order. The chunk count
+// contacts as j (in i order), as i (in j order), then its seams. The chunk count
 // depends on N only, so results do not depend on the number of threads.
 #include "bpm/stepper.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <numeric>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "bpm/neighbours.hpp"
+#include "band_layout.hpp"
 #include "contact_kernel.hpp"
 
 #if defined(__SSE2__)
@@ -42,9 +44,6 @@ inline void flush_subnormals() {
   _mm_setcsr(_mm_getcsr() | 0x8040);  // FTZ | DAZ
 #endif
 }
-
-constexpr std::uint32_t kBand = 256;  // balls per band
-constexpr std::uint32_t kChunkParticles = 4096;
 }  // namespace
 
 Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
@@ -68,72 +67,29 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
   }
 }
 
+Stepper::~Stepper() = default;
+Stepper::Stepper(Stepper&&) noexcept = default;
+
 void Stepper::contacts_changed() { layout(); }
 
 void Stepper::layout() {
   const auto& p = m_.particles;
   auto& c = m_.contacts;
-  const auto n = static_cast<std::uint32_t>(p.size());
-  const std::uint32_t chunks = std::clamp<std::uint32_t>(n / kChunkParticles, 1, 64);
-  chunk_begin_.resize(chunks + 1);
-  for (std::uint32_t k = 0; k <= chunks; ++k)
-    chunk_begin_[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * k / chunks);
-  auto chunk_of = [&](std::uint32_t i) {
-    return static_cast<std::size_t>(
-        std::upper_bound(chunk_begin_.begin(), chunk_begin_.end(), i) - chunk_begin_.begin() - 1);
-  };
-  // Order: contacts inside a chunk by (i, j), then the seams by (i, j).
-  {
-    std::vector<std::uint64_t> key(c.size());
-    for (std::size_t k = 0; k < c.size(); ++k)
-      key[k] = (static_cast<std::uint64_t>(chunk_of(c.i[k]) != chunk_of(c.j[k])) << 63) |
-               (static_cast<std::uint64_t>(c.i[k]) << 31) | c.j[k];
-    std::vector<std::size_t> idx(c.size());
-    std::iota(idx.begin(), idx.end(), std::size_t{0});
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-    Contacts sorted;
-    for (auto k : idx) sorted.push(c.i[k], c.j[k], c.shear_force[k], c.bonded[k], c.law[k]);
-    c = std::move(sorted);
-  }
-  const auto nc = static_cast<std::uint32_t>(c.size());
-  std::uint32_t interior = 0;
-  while (interior < nc && chunk_of(c.i[interior]) == chunk_of(c.j[interior])) ++interior;
-  contact_begin_.assign(n + 1, 0);
-  std::uint32_t reach = 0;  // largest j - i of a contact
-  for (std::uint32_t k = 0; k < nc; ++k) {
-    if (k < interior) ++contact_begin_[c.i[k] + 1];
-    reach = std::max(reach, c.j[k] - c.i[k]);
-  }
-  for (std::uint32_t i = 0; i < n; ++i) contact_begin_[i + 1] += contact_begin_[i];
-  seams_.clear();
-  seam_entries_.assign(chunks, {});
-  for (std::uint32_t k = interior; k < nc; ++k) {
-    const auto s = static_cast<std::uint32_t>(seams_.size());
-    seams_.push_back(k);
-    seam_entries_[chunk_of(c.i[k])].push_back({c.i[k], s, 1.0});
-    seam_entries_[chunk_of(c.j[k])].push_back({c.j[k], s, -1.0});
-  }
-  for (auto& list : seam_entries_)
-    std::stable_sort(list.begin(), list.end(),
-                     [](const SeamEntry& a, const SeamEntry& b) { return a.particle < b.particle; });
-  seam_force_.assign(4 * seams_.size(), 0.0);
+  layout_ = std::make_unique<detail::BandLayout>(
+      detail::make_band_layout(c, static_cast<std::uint32_t>(p.size())));
+  const auto& L = *layout_;
+  const std::size_t chunks = L.chunk_begin.size() - 1;
+  seam_force_.assign(4 * L.seams.size(), 0.0);
   // Bands whose contacts all use one linear law take the vectorized path.
-  std::uint32_t band_contacts = 0;
-  band_linear_.clear();
-  chunk_first_band_.clear();
-  for (std::uint32_t ch = 0; ch < chunks; ++ch) {
-    chunk_first_band_.push_back(static_cast<std::uint32_t>(band_linear_.size()));
-    for (std::uint32_t b = chunk_begin_[ch]; b < chunk_begin_[ch + 1]; b += kBand) {
-      const std::uint32_t e = std::min(chunk_begin_[ch + 1], b + kBand);
-      band_contacts = std::max(band_contacts, contact_begin_[e] - contact_begin_[b]);
-      bool linear = std::holds_alternative<LinearBondedLaw>(m_.laws[0]);
-      for (auto k = contact_begin_[b]; k < contact_begin_[e] && linear; ++k) linear = c.law[k] == 0;
-      band_linear_.push_back(linear);
-    }
+  const bool law0_linear = std::holds_alternative<LinearBondedLaw>(m_.laws[0]);
+  band_linear_.assign(L.band_begin.size() - 1, 0);
+  for (std::size_t b = 0; b + 1 < L.band_begin.size(); ++b) {
+    bool linear = law0_linear;
+    for (auto k = L.band_begin[b]; k < L.band_begin[b + 1] && linear; ++k) linear = c.law[k] == 0;
+    band_linear_[b] = linear;
   }
-  ring_mask_ = std::bit_ceil(kBand + reach + 1) - 1;
-  rings_.assign(chunks, std::vector<double>(3 * (ring_mask_ + 1), 0.0));
-  band_force_.assign(chunks, std::vector<double>(4 * static_cast<std::size_t>(band_contacts) + 4));
+  band_total_.assign(chunks, std::vector<double>(3 * detail::kBand));
+  chunk_force_.assign(chunks, std::vector<double>(4 * static_cast<std::size_t>(L.max_chunk_contacts) + 4));
   chunk_contact_force_.assign(chunks, 0.0);
   chunk_contact_count_.assign(chunks, 0);
   x_ref_ = p.x;
@@ -165,22 +121,99 @@ void Stepper::update_neighbours() {
   }
 }
 
+// Where a band's contact forces go: one array per component.
+struct BandForces {
+  double *fx, *fy, *mi, *mj;
+};
+
+// The linear law over contacts [k0, k0 + nk) of a band, staged in blocks
+// so that the arithmetic vectorizes with contiguous loads.
+static void linear_band_forces(const detail::ContactKernel& kernel,
+                               const detail::BallArrays& balls, const LinearBondedLaw& law,
+                               const std::uint32_t* ci, const detail::WindowGroup* groups,
+                               std::uint32_t k0, std::uint32_t nk, BandForces out) {
+  using namespace detail;
+  alignas(64) StagedBlock st;
+  for (std::uint32_t kb = 0; kb < nk; kb += kBlock) {
+    const std::uint32_t nb = std::min(kBlock, nk - kb);
+    for (std::uint32_t g = 0; g < nb; g += kGroup) {
+      const std::uint32_t k = k0 + kb + g, count = std::min(kGroup, nb - g);
+      const WindowGroup* w = count == kGroup ? groups + (kb + g) / kGroup : nullptr;
+      if (w && w->i_base != kNoWindow) {
+        stage_window(balls, w->i_base, w->di, st.a, g);
+        stage_window(balls, w->j_base, w->dj, st.b, g);
+      } else {
+        stage_indexed(balls, ci + k, count, st.a, g);
+        stage_indexed(balls, kernel.cj + k, count, st.b, g);
+      }
+    }
+    double* shear = kernel.shear + k0 + kb;
+    std::uint8_t* bonded = kernel.bonded + k0 + kb;
+    const double dt = kernel.dt;
+    const long n_block = nb;  // a signed, 64-bit counter lets the loop vectorize
+#pragma omp simd
+    for (long k = 0; k < n_block; ++k) {
+      const auto f = pair_force(law, st.i_side(k), st.j_side(k), dt, shear[k], bonded[k]);
+      out.fx[kb + k] = f.fx; out.fy[kb + k] = f.fy; out.mi[kb + k] = f.mi; out.mj[kb + k] = f.mj;
+    }
+  }
+}
+
+// Central differences for balls [b, e) with their total forces; boundary
+// balls only keep their forces (apply_boundaries_and_advance moves them).
+static void advance_band(Particles& p, std::uint32_t b, std::uint32_t e, const double* fx_in,
+                         const double* fy_in, const double* m_in, const std::uint8_t* boundary,
+                         bool measure, double alpha, double dt) {
+  double *x = p.x.data() + b, *y = p.y.data() + b, *theta = p.theta.data() + b;
+  double *vx = p.vx.data() + b, *vy = p.vy.data() + b, *omega = p.omega.data() + b;
+  double *fx_out = p.fx.data() + b, *fy_out = p.fy.data() + b, *m_out = p.moment.data() + b;
+  const double *inv_m = p.inv_mass.data() + b, *inv_i = p.inv_inertia.data() + b;
+  const std::uint8_t* held = boundary + b;
+  const long n = e - b;
+#pragma omp simd
+  for (long q = 0; q < n; ++q) {
+    double fx = fx_in[q], fy = fy_in[q], mz = m_in[q];
+    if (measure || held[q]) {
+      fx_out[q] = fx;
+      fy_out[q] = fy;
+      m_out[q] = mz;
+    }
+    if (!held[q]) {
+      if (alpha > 0.0) {  // PFC local damping: opposes the motion, scales with |F|
+        fx -= alpha * std::abs(fx) * std::copysign(1.0, vx[q]);
+        fy -= alpha * std::abs(fy) * std::copysign(1.0, vy[q]);
+        mz -= alpha * std::abs(mz) * std::copysign(1.0, omega[q]);
+      }
+      vx[q] += fx * inv_m[q] * dt;
+      vy[q] += fy * inv_m[q] * dt;
+      omega[q] += mz * inv_i[q] * dt;
+      x[q] += vx[q] * dt;
+      y[q] += vy[q] * dt;
+      theta[q] += omega[q] * dt;
+    }
+  }
+}
+
 void Stepper::compute_forces_and_advance_interior() {
   auto& p = m_.particles;
   auto& c = m_.contacts;
+  const auto& L = *layout_;
   const detail::ContactKernel kernel{p.x.data(),       p.y.data(),     p.vx.data(),
                                      p.vy.data(),      p.omega.data(), p.radius.data(),
                                      c.j.data(),       c.law.data(),   c.shear_force.data(),
                                      c.bonded.data(),  m_.laws.data(), s_.dt};
+  const detail::BallArrays balls{{p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
+                                  p.omega.data(), p.radius.data()}};
   const double dt = s_.dt, alpha = s_.local_damping;
   const bool measure = measure_;
   const std::uint8_t* boundary = b_.is_boundary.data();
-  const std::uint32_t* cbeg = contact_begin_.data();
-  const std::uint32_t* cj = c.j.data();
   const std::uint32_t* ci = c.i.data();
-  const std::uint32_t mask = ring_mask_;
-  const auto n_seams = static_cast<long>(seams_.size());
-  const auto n_chunks = static_cast<long>(chunk_begin_.size()) - 1;
+  const std::uint32_t* acc_begin = L.acc_begin.data();
+  const std::uint32_t* acc_pos = L.acc_pos.data();
+  const std::uint32_t* rev_begin = L.rev_begin.data();
+  const std::uint32_t* rev_pos = L.rev_pos.data();
+  const auto n_seams = static_cast<long>(L.seams.size());
+  const auto n_chunks = static_cast<long>(L.chunk_begin.size()) - 1;
   double* seam_force = seam_force_.data();
 
   // one chunk: no team (its barriers would only cost time)
@@ -189,7 +222,7 @@ void Stepper::compute_forces_and_advance_interior() {
     flush_subnormals();
 #pragma omp for schedule(static)
     for (long s = 0; s < n_seams; ++s) {
-      const auto k = seams_[s];
+      const auto k = L.seams[s];
       const auto f = kernel(ci[k], k);
       seam_force[4 * s] = f.fx;
       seam_force[4 * s + 1] = f.fy;
@@ -199,58 +232,49 @@ void Stepper::compute_forces_and_advance_interior() {
     // implicit barrier: every seam force is known before any ball moves
 #pragma omp for schedule(static)
     for (long ch = 0; ch < n_chunks; ++ch) {
-      double* ring = rings_[ch].data();
-      const auto& seam_list = seam_entries_[ch];
+      // the forces of the chunk's contacts: fx, fy, mi, mj blocks
+      const std::uint32_t kc = L.band_begin[L.chunk_first_band[ch]];
+      double* cf = chunk_force_[ch].data();
+      const std::size_t stride = L.max_chunk_contacts;
+      double *cfx = cf, *cfy = cf + stride, *cmi = cf + 2 * stride, *cmj = cf + 3 * stride;
+      const auto& seam_list = L.seam_entries[ch];
       std::size_t cursor = 0;
       double force_sum = 0.0;
       std::uint32_t force_count = 0;
-      const std::uint32_t end = chunk_begin_[ch + 1];
-      std::uint32_t band = chunk_first_band_[ch];
-      for (std::uint32_t b = chunk_begin_[ch]; b < end; b += kBand, ++band) {
-        const std::uint32_t e = std::min(end, b + kBand);
-        const std::uint32_t k0 = cbeg[b], nk = cbeg[e] - k0;
-        // forces: every contact with i in the band, into the band buffer
-        double* bf = band_force_[ch].data();
-        double *bfx = bf, *bfy = bf + nk, *bmi = bf + 2 * nk, *bmj = bf + 3 * nk;
+      const std::uint32_t end = L.chunk_begin[ch + 1];
+      std::uint32_t band = L.chunk_first_band[ch];
+      for (std::uint32_t b = L.chunk_begin[ch]; b < end; b += detail::kBand, ++band) {
+        const std::uint32_t e = std::min(end, b + detail::kBand);
+        const std::uint32_t k0 = L.band_begin[band], nk = L.band_begin[band + 1] - k0;
+        // forces: every contact with i in the band, into the chunk buffer
+        const std::uint32_t kb = k0 - kc;  // the band's first contact in the chunk buffer
+        const BandForces bf{cfx + kb, cfy + kb, cmi + kb, cmj + kb};
         if (band_linear_[band]) {
-          // local copies: the vectorizer needs them in registers
-          const LinearBondedLaw linear = std::get<LinearBondedLaw>(m_.laws[0]);
-          const detail::ContactKernel kl = kernel;
-          const std::uint32_t* cil = ci;
-          const long n_band = nk;  // a signed, 64-bit counter lets the loop vectorize
-#pragma omp simd
-          for (long k = 0; k < n_band; ++k) {
-            const std::size_t kc = k0 + static_cast<std::size_t>(k);
-            const auto f = kl.eval(linear, cil[kc], kc);
-            bfx[k] = f.fx; bfy[k] = f.fy; bmi[k] = f.mi; bmj[k] = f.mj;
-          }
+          linear_band_forces(kernel, balls, std::get<LinearBondedLaw>(m_.laws[0]), ci,
+                             L.groups.data() + L.band_first_group[band], k0, nk,
+                             bf);
         } else {
           for (std::uint32_t k = 0; k < nk; ++k) {
             const auto f = kernel(ci[k0 + k], k0 + k);
-            bfx[k] = f.fx; bfy[k] = f.fy; bmi[k] = f.mi; bmj[k] = f.mj;
+            bf.fx[k] = f.fx; bf.fy[k] = f.fy; bf.mi[k] = f.mi; bf.mj[k] = f.mj;
           }
         }
-        // sum them per ball into the ring, in contact order; the i side is
-        // summed in registers (all contacts of i are adjacent)
-        for (std::uint32_t i = b; i < e; ++i) {
-          double sx = 0.0, sy = 0.0, sm = 0.0;
-          for (std::uint32_t k = cbeg[i] - k0; k < cbeg[i + 1] - k0; ++k) {
-            sx += bfx[k]; sy += bfy[k]; sm += bmi[k];
-            double* rj = ring + 3 * (cj[k0 + k] & mask);
-            rj[0] -= bfx[k]; rj[1] -= bfy[k]; rj[2] += bmj[k];
-          }
-          double* ri = ring + 3 * (i & mask);
-          ri[0] += sx; ri[1] += sy; ri[2] += sm;
-        }
-        if (measure) {
-          for (std::uint32_t k = 0; k < nk; ++k) force_sum += std::hypot(bfx[k], bfy[k]);
-          force_count += nk;
-        }
-        // integrate: every ball of the band now has all its forces
+        // Sum them per ball: its contacts as j, then as i, then its seams.
+        // Every contact as j has i < ball, so it is already computed.
+        double* band_f = band_total_[ch].data();
+        double *tfx = band_f, *tfy = band_f + detail::kBand, *tm = band_f + 2 * detail::kBand;
         for (std::uint32_t q = b; q < e; ++q) {
-          double* rq = ring + 3 * (q & mask);
-          double fx = rq[0], fy = rq[1], mz = rq[2];
-          rq[0] = rq[1] = rq[2] = 0.0;
+          double fx = 0.0, fy = 0.0, mz = 0.0;  // as j: -(fx, fy), +mj
+          for (std::uint32_t a = rev_begin[q]; a < rev_begin[q + 1]; ++a) {
+            const std::uint32_t k = rev_pos[a] - kc;
+            fx -= cfx[k]; fy -= cfy[k]; mz += cmj[k];
+          }
+          double sx = 0.0, sy = 0.0, sm = 0.0;  // as i: +(fx, fy), +mi
+          for (std::uint32_t a = acc_begin[q]; a < acc_begin[q + 1]; ++a) {
+            const std::uint32_t k = acc_pos[a] - kc;
+            sx += cfx[k]; sy += cfy[k]; sm += cmi[k];
+          }
+          fx += sx; fy += sy; mz += sm;
           for (; cursor < seam_list.size() && seam_list[cursor].particle == q; ++cursor) {
             const auto& se = seam_list[cursor];
             const double* sf = seam_force + 4 * se.seam;
@@ -258,24 +282,13 @@ void Stepper::compute_forces_and_advance_interior() {
             fy += se.sign * sf[1];
             mz += se.sign > 0.0 ? sf[2] : sf[3];
           }
-          if (measure || boundary[q]) {
-            p.fx[q] = fx;
-            p.fy[q] = fy;
-            p.moment[q] = mz;
-          }
-          if (boundary[q]) continue;  // moved with its boundary condition
-          if (alpha > 0.0) {  // PFC local damping: opposes the motion, scales with |F|
-            fx -= alpha * std::abs(fx) * std::copysign(1.0, p.vx[q]);
-            fy -= alpha * std::abs(fy) * std::copysign(1.0, p.vy[q]);
-            mz -= alpha * std::abs(mz) * std::copysign(1.0, p.omega[q]);
-          }
-          p.vx[q] += fx * p.inv_mass[q] * dt;
-          p.vy[q] += fy * p.inv_mass[q] * dt;
-          p.omega[q] += mz * p.inv_inertia[q] * dt;
-          p.x[q] += p.vx[q] * dt;
-          p.y[q] += p.vy[q] * dt;
-          p.theta[q] += p.omega[q] * dt;
+          tfx[q - b] = fx; tfy[q - b] = fy; tm[q - b] = mz;
         }
+        if (measure) {
+          for (std::uint32_t k = 0; k < nk; ++k) force_sum += std::hypot(bf.fx[k], bf.fy[k]);
+          force_count += nk;
+        }
+        advance_band(p, b, e, tfx, tfy, tm, boundary, measure, alpha, dt);
       }
       chunk_contact_force_[ch] = force_sum;
       chunk_contact_count_[ch] = force_count;
@@ -355,7 +368,7 @@ double Stepper::mean_force_ratio() const {
     contact += chunk_contact_force_[ch];
     forces += chunk_contact_count_[ch];
   }
-  for (std::size_t s = 0; s < seams_.size(); ++s) {
+  for (std::size_t s = 0; s < layout_->seams.size(); ++s) {
     contact += std::hypot(seam_force_[4 * s], seam_force_[4 * s + 1]);
     ++forces;
   }

@@ -12,12 +12,15 @@
 // the same result as doing them one after the other (see stepper.cpp).
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "bpm/boundary.hpp"
 #include "bpm/model.hpp"
 
 namespace bpm {
+
+namespace detail { struct BandLayout; }
 
 struct StepSettings {
   double dt;                        // s
@@ -36,6 +39,8 @@ struct SimulationError : std::runtime_error {
 class Stepper {
  public:
   Stepper(Model& model, StepSettings settings, BoundarySet boundaries);
+  ~Stepper();
+  Stepper(Stepper&&) noexcept;
 
   void step();
   void run(long n_steps) { for (long k = 0; k < n_steps; ++k) step(); }
@@ -71,28 +76,14 @@ class Stepper {
   // neighbour bookkeeping
   std::vector<double> x_ref_, y_ref_;
   double skin_ = 0.0;
-  // Contacts are sorted by i; contact_begin_[p] is the first with i >= p.
-  std::vector<std::uint32_t> contact_begin_;
-  // Particles are cut into chunks (a count fixed by N, not by threads).
-  // Contacts whose j lies beyond their chunk ("seams") are computed first
-  // into seam_force_; each chunk adds them through its seam entries.
-  struct SeamEntry {
-    std::uint32_t particle, seam;  // ball, index into seams_
-    double sign;                   // +1 for i, -1 for j
-  };
-  std::vector<std::uint32_t> chunk_begin_;
-  std::vector<std::uint32_t> seams_;
-  std::vector<double> seam_force_;                     // fx, fy, mi, mj per seam
-  std::vector<std::vector<SeamEntry>> seam_entries_;   // per chunk, by particle
-  // Per chunk, a ring of force accumulators indexed by particle & ring_mask_:
-  // it only needs to span a band plus the largest j - i of a contact.
-  std::uint32_t ring_mask_ = 0;
-  std::vector<std::vector<double>> rings_;             // fx, fy, m per slot
-  // Per chunk, the forces of one band's contacts (fx, fy, mi, mj blocks),
-  // and per band whether all its contacts use law 0, a linear law.
-  std::vector<std::vector<double>> band_force_;
+  // How contacts are ordered, grouped and summed (src/band_layout.hpp).
+  std::unique_ptr<detail::BandLayout> layout_;
+  std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
+  // Per chunk, the forces of its contacts (fx, fy, mi, mj blocks), and per
+  // band whether all its contacts use law 0, a linear law.
+  std::vector<std::vector<double>> chunk_force_;
   std::vector<std::uint8_t> band_linear_;
-  std::vector<std::uint32_t> chunk_first_band_;
+  std::vector<std::vector<double>> band_total_;  // per chunk: a band's total fx, fy, m
   // statistics of the last step, for static runs (sums per chunk)
   bool measure_ = false;
   std::vector<double> chunk_contact_force_;

@@ -1,0 +1,120 @@
+#include "band_layout.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace bpm::detail {
+
+namespace {
+// j - i of a contact to a ball in the same row of the spatial sort is small;
+// the next row up is a row length away (tens of balls).
+constexpr std::uint32_t kNearOffset = 8;
+
+void reorder(Contacts& c, const std::vector<std::size_t>& order) {
+  Contacts sorted;
+  for (auto k : order) sorted.push(c.i[k], c.j[k], c.shear_force[k], c.bonded[k], c.law[k]);
+  c = std::move(sorted);
+}
+
+WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
+  auto [i_lo, i_hi] = std::minmax_element(c.i.begin() + k0, c.i.begin() + k0 + kGroup);
+  auto [j_lo, j_hi] = std::minmax_element(c.j.begin() + k0, c.j.begin() + k0 + kGroup);
+  WindowGroup g;
+  const bool fits = *i_hi - *i_lo < kWindow && *j_hi - *j_lo < kWindow &&
+                    *i_lo + kWindow <= n && *j_lo + kWindow <= n;
+  if (!fits) return g;
+  g.i_base = *i_lo;
+  g.j_base = *j_lo;
+  for (std::uint32_t l = 0; l < kGroup; ++l) {
+    g.di[l] = static_cast<std::uint8_t>(c.i[k0 + l] - *i_lo);
+    g.dj[l] = static_cast<std::uint8_t>(c.j[k0 + l] - *j_lo);
+  }
+  return g;
+}
+}  // namespace
+
+BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
+  BandLayout L;
+  const std::uint32_t chunks = std::clamp<std::uint32_t>(n / kChunkParticles, 1, 64);
+  L.chunk_begin.resize(chunks + 1);
+  for (std::uint32_t k = 0; k <= chunks; ++k)
+    L.chunk_begin[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * k / chunks);
+  std::vector<std::uint32_t> chunk_of(n), band_of(n);
+  std::uint32_t bands = 0;
+  for (std::uint32_t ch = 0; ch < chunks; ++ch) {
+    L.chunk_first_band.push_back(bands);
+    for (std::uint32_t q = L.chunk_begin[ch]; q < L.chunk_begin[ch + 1]; ++q) {
+      chunk_of[q] = ch;
+      band_of[q] = bands + (q - L.chunk_begin[ch]) / kBand;
+    }
+    bands += (L.chunk_begin[ch + 1] - L.chunk_begin[ch] + kBand - 1) / kBand;
+  }
+  L.chunk_first_band.push_back(bands);
+  const auto nc = static_cast<std::uint32_t>(c.size());
+  auto is_seam = [&](std::size_t k) { return chunk_of[c.i[k]] != chunk_of[c.j[k]]; };
+  // 1. (i, j) order, seams last; slots from each ball's contacts in j order
+  std::vector<std::size_t> idx(nc);
+  std::iota(idx.begin(), idx.end(), std::size_t{0});
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    if (is_seam(a) != is_seam(b)) return is_seam(b);
+    return c.i[a] != c.i[b] ? c.i[a] < c.i[b] : c.j[a] < c.j[b];
+  });
+  reorder(c, idx);
+  std::uint32_t interior = 0;
+  while (interior < nc && !is_seam(interior)) ++interior;
+  std::vector<std::uint32_t> slot(interior);
+  for (std::uint32_t k = 0, rank[2] = {0, 0}; k < interior; ++k) {
+    if (k == 0 || c.i[k] != c.i[k - 1]) rank[0] = rank[1] = 0;
+    const int far = c.j[k] - c.i[k] > kNearOffset;
+    slot[k] = 16 * far + std::min(rank[far]++, 15u);
+  }
+  // 2. interior contacts by (band, slot, i); remember where each one went
+  std::vector<std::size_t> order(interior);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto ba = band_of[c.i[a]], bb = band_of[c.i[b]];
+    return ba != bb ? ba < bb : slot[a] < slot[b];
+  });
+  std::vector<std::uint32_t> new_pos(interior);
+  for (std::uint32_t k = 0; k < interior; ++k) new_pos[order[k]] = k;
+  // accumulation lists, in (i, j) order, which is the current order
+  L.acc_begin.assign(n + 1, 0);
+  for (std::uint32_t k = 0; k < interior; ++k) ++L.acc_begin[c.i[k] + 1];
+  std::partial_sum(L.acc_begin.begin(), L.acc_begin.end(), L.acc_begin.begin());
+  L.acc_pos = new_pos;  // entry k is contact k of the (i, j) order
+  L.rev_begin.assign(n + 1, 0);
+  for (std::uint32_t k = 0; k < interior; ++k) ++L.rev_begin[c.j[k] + 1];
+  std::partial_sum(L.rev_begin.begin(), L.rev_begin.end(), L.rev_begin.begin());
+  L.rev_pos.resize(interior);
+  {
+    auto fill = L.rev_begin;
+    for (std::uint32_t k = 0; k < interior; ++k) L.rev_pos[fill[c.j[k]]++] = new_pos[k];
+  }
+  for (std::uint32_t k = interior; k < nc; ++k) order.push_back(k);
+  reorder(c, order);
+  // 3. bands, groups, seams
+  L.band_begin.assign(bands + 1, 0);
+  for (std::uint32_t k = 0; k < interior; ++k) ++L.band_begin[band_of[c.i[k]] + 1];
+  std::partial_sum(L.band_begin.begin(), L.band_begin.end(), L.band_begin.begin());
+  for (std::uint32_t b = 0; b < bands; ++b) {
+    L.band_first_group.push_back(static_cast<std::uint32_t>(L.groups.size()));
+    const std::uint32_t k0 = L.band_begin[b], nk = L.band_begin[b + 1] - k0;
+    for (std::uint32_t g = 0; g + kGroup <= nk; g += kGroup) L.groups.push_back(window_group(c, k0 + g, n));
+  }
+  for (std::uint32_t ch = 0; ch < chunks; ++ch)
+    L.max_chunk_contacts = std::max(L.max_chunk_contacts, L.band_begin[L.chunk_first_band[ch + 1]] -
+                                                              L.band_begin[L.chunk_first_band[ch]]);
+  L.seam_entries.assign(chunks, {});
+  for (std::uint32_t k = interior; k < nc; ++k) {
+    const auto s = static_cast<std::uint32_t>(L.seams.size());
+    L.seams.push_back(k);
+    L.seam_entries[chunk_of[c.i[k]]].push_back({c.i[k], s, 1.0});
+    L.seam_entries[chunk_of[c.j[k]]].push_back({c.j[k], s, -1.0});
+  }
+  for (auto& list : L.seam_entries)
+    std::stable_sort(list.begin(), list.end(),
+                     [](const SeamEntry& a, const SeamEntry& b) { return a.particle < b.particle; });
+  return L;
+}
+
+}  // namespace bpm::detail
