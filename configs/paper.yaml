@@ -32,10 +32,9 @@ packings:
   # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
   bpm:
     kind: bpm
-    # Off until the full-size specimen meets its porosity target (README, Status): the
-    # genesis gives radii in range, 0.3 % floaters and capped strips, but 16.1 % porosity
-    # (target 14.3 %). Switched on, the quick pipeline passes (147 s wall in all, 2 cores).
-    enabled: false
+    # On: the paper's rock. Its genesis gives 16.1 % porosity, not the paper's 14.3 %, and a
+    # lower modulus and c_p (README, Status): the results are reported beside the paper's.
+    enabled: true
     ks_over_kn: 0.4
     rho_ball_kg_m3: 3150.0
     radius_min_m: 0.0005
@@ -77,9 +76,11 @@ resolution:
 
 # Waves across the compressed joint (issue 6, Sect. 3-4; pipeline/rules/joint.smk).
 joint:
-  # Off at paper size until the joint wave series has been validated there (its
-  # genesis, 18 compression increments on two 45k-ball specimens and six wave
-  # pairs have not yet been run at full size); the quick config runs it in CI.
+  # Off at paper size. Run there (2026-12-15), the chain builds and compresses the
+  # 45k-ball specimens (20.6 min for both), but the cut leaves two unmated faces with
+  # 2 joint contacts at 1 MPa and 8 at 120 MPa (static stiffness 39 -> 210 GPa/m), and
+  # the static-to-dynamic transition does not get quiet (RMS 0.63 mm/s after 12 rounds,
+  # limit 0.088). The quick config runs the whole chain in CI.
   enabled: false
   case: bpm
   width_m: 0.09

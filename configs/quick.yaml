@@ -7,6 +7,11 @@ specimen:
   width_m: 0.03
   height_m: 0.2
 
+packings:
+  # The BPM's resolution chain (calibration, nine wave runs, uniaxial test) is the paper
+  # config's; here the joint chain below builds a small BPM of its own.
+  bpm: {enabled: false}
+
 waves:
   # Same disks as the paper, a third of the path (146 mm from section 1 to 5): the 5 % loss
   # then falls at shorter wavelengths, so the frequencies reach higher (lambda/d from

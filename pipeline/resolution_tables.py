@@ -17,8 +17,13 @@ Two commands:
 Definitions (also in the JSON output):
   c_p(f)      = speed_xcorr_m_s of waves.json: cross-correlation delay between the two
                 speed_sections (mid-model, 180 -> 420 mm in the paper study);
-  c_p_mean    = mean of c_p(f) over the study's frequencies;
-  dispersion  = c_p(f_max) / c_p(f_min) - 1;
+  measurable  = a frequency whose two arrival estimates agree: |c_p(f) / c_p_peak(f) - 1|
+                <= 5 %, with c_p_peak from the peak arrival times. Where the coherent pulse
+                has been scattered away (the BPM at short wavelengths) the correlation locks
+                on the coda and the two disagree; such a frequency keeps its loss but gives
+                no speed;
+  c_p_mean    = mean of c_p(f) over the measurable frequencies;
+  dispersion  = c_p(f_max) / c_p(f_min) - 1, over the lowest and highest measurable f;
   loss(f)     = 1 - peak amplitude at the last section / peak at the reference section;
   d           = 2 x mean radius (packing report), lambda = c_p_mean / f;
   lambda/d at the threshold: scanning from the longest wavelength down, the first
@@ -103,6 +108,14 @@ def threshold_crossing(lambda_over_d, loss, threshold):
     return float("nan"), "below threshold at every wavelength"
 
 
+SPEED_AGREEMENT = 0.05  # the two arrival estimates must agree this well (docstring)
+
+
+def measurable(c_xcorr, c_peak):
+    """Whether a run's speed is defined: both arrival estimates agree (docstring)."""
+    return c_peak > 0 and c_xcorr > 0 and abs(c_xcorr / c_peak - 1.0) <= SPEED_AGREEMENT
+
+
 def summarise(params, report, injects, waves_list):
     """Per-packing summary of one packing's runs (see the module docstring)."""
     runs = []
@@ -118,9 +131,12 @@ def summarise(params, report, injects, waves_list):
             "sections_m": list(waves["sections_m"]),
         })
     runs.sort(key=lambda r: r["frequency_Hz"])
-    c_p = [r["c_p_xcorr_m_s"] for r in runs]
+    for r in runs:
+        r["speed_measurable"] = measurable(r["c_p_xcorr_m_s"], r["c_p_peak_m_s"])
+    speed_runs = [r for r in runs if r["speed_measurable"]] or runs
+    c_p = [r["c_p_xcorr_m_s"] for r in speed_runs]
     c_p_mean = sum(c_p) / len(c_p)
-    c_p_mean_peak = sum(r["c_p_peak_m_s"] for r in runs) / len(runs)
+    c_p_mean_peak = sum(r["c_p_peak_m_s"] for r in speed_runs) / len(speed_runs)
     d = 2.0 * float(report["mean_radius_m"])
     for r in runs:
         r["lambda_over_d"] = c_p_mean / r["frequency_Hz"] / d
@@ -140,7 +156,10 @@ def summarise(params, report, injects, waves_list):
         "c_p_reference_m_s": c_ref,
         "c_p_reference_is": "analytic" if analytic is not None else "paper",
         "dispersion": dispersion,
-        "dispersion_frequencies_Hz": [runs[0]["frequency_Hz"], runs[-1]["frequency_Hz"]],
+        "dispersion_frequencies_Hz": [speed_runs[0]["frequency_Hz"],
+                                      speed_runs[-1]["frequency_Hz"]],
+        "speed_unmeasurable_frequencies_Hz": [r["frequency_Hz"] for r in runs
+                                              if not r["speed_measurable"]],
         "loss_threshold": threshold,
         "lambda_over_d_at_threshold": lod,
         "lambda_over_d_status": status,
@@ -155,8 +174,9 @@ def summarise(params, report, injects, waves_list):
         ("c_p_deviation", c_p_mean / c_ref - 1.0 if c_ref else None, "1"),
         ("c_p_absorb", runs[0]["absorb_cp_m_s"], "m/s"),
         ("dispersion_fmin_fmax", dispersion, "1"),
-        ("dispersion_f_min", runs[0]["frequency_Hz"], "Hz"),
-        ("dispersion_f_max", runs[-1]["frequency_Hz"], "Hz"),
+        ("dispersion_f_min", speed_runs[0]["frequency_Hz"], "Hz"),
+        ("dispersion_f_max", speed_runs[-1]["frequency_Hz"], "Hz"),
+        ("speed_frequencies", len(speed_runs), "1"),
         ("mean_diameter", d, "m"),
         ("loss_threshold", threshold, "1"),
         ("lambda_over_d_5pct", lod, "1"),
@@ -285,7 +305,9 @@ def tables(results_dir, out_dir):
         rows.append({"raw": raw, "text": text})
     threshold = next(iter(summaries.values()))["loss_threshold"] if summaries else 0.05
     write_table(out_dir, "resolution", columns, rows,
-                f"Mid-model c_p averaged over the study's frequencies; λ/d at {100 * threshold:g} % "
+                "Mid-model c_p averaged over the frequencies where it is measurable (the peak and "
+                "cross-correlation arrivals agree within 5 %; the band column gives them); "
+                f"λ/d at {100 * threshold:g} % "
                 "peak-amplitude loss between the reference and the last section (λ = c_p mean / f, "
                 "d = 2 × mean radius). Paper: Resende et al. (2010), Sect. 2.11–2.13.")
 

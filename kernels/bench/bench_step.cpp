@@ -2,9 +2,15 @@
 // disks) with the full contact physics: normal, shear, rotation, bonds.
 //   build/bin/bench_step --benchmark_counters_tabular=true
 // reports ns per particle-step; OMP_NUM_THREADS=1 or 2 selects the threads.
+// With BPM_BENCH_STATE=<state.bin> (a packing's state file, e.g. the BPM of
+// results/paper/packing/bpm/), the same wave-test step on that model too.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cstdlib>
+#include <string>
+
+#include "bpm/io.hpp"
 #include "bpm/lattice.hpp"
 #include "bpm/stepper.hpp"
 #include "bpm/wave.hpp"
@@ -15,9 +21,8 @@ static bpm::Model paper_hex_lattice() {
   return bpm::build_lattice(lp);
 }
 
-static void BM_StepHexLattice(benchmark::State& state) {
+static void step_wave_test(benchmark::State& state, bpm::Model model) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto model = paper_hex_lattice();
   // a wave test's boundaries, so the step is the production step
   bpm::WaveTestParams w{1e4, 8.8e-3, 1.5, 5e-8, 1e-3, {0.006}, 1, 5815.0, 3000.0, 1};
   auto b = bpm::build_boundaries(model, bpm::wave_test_boundaries(model, w));
@@ -29,6 +34,19 @@ static void BM_StepHexLattice(benchmark::State& state) {
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       n * state.iterations() * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+static void BM_StepHexLattice(benchmark::State& state) { step_wave_test(state, paper_hex_lattice()); }
 BENCHMARK(BM_StepHexLattice)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (const char* path = std::getenv("BPM_BENCH_STATE")) {
+    const std::string file = path;
+    benchmark::RegisterBenchmark("BM_StepStateFile", [file](benchmark::State& state) {
+      step_wave_test(state, bpm::load_state(file));
+    })->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

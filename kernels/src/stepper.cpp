@@ -92,6 +92,7 @@ void Stepper::layout() {
   chunk_force_.assign(chunks, std::vector<double>(4 * static_cast<std::size_t>(L.max_chunk_contacts) + 4));
   chunk_contact_force_.assign(chunks, 0.0);
   chunk_contact_count_.assign(chunks, 0);
+  held_.clear();
   x_ref_ = p.x;
   y_ref_ = p.y;
 }
@@ -285,7 +286,9 @@ void Stepper::compute_forces_and_advance_interior() {
           tfx[q - b] = fx; tfy[q - b] = fy; tm[q - b] = mz;
         }
         if (measure) {
-          for (std::uint32_t k = 0; k < nk; ++k) force_sum += std::hypot(bf.fx[k], bf.fy[k]);
+          // sqrt, not hypot: forces are far from overflow, and it vectorizes
+          for (std::uint32_t k = 0; k < nk; ++k)
+            force_sum += std::sqrt(bf.fx[k] * bf.fx[k] + bf.fy[k] * bf.fy[k]);
           force_count += nk;
         }
         advance_band(p, b, e, tfx, tfy, tm, boundary, measure, alpha, dt);
@@ -354,14 +357,16 @@ void Stepper::check_health() {
 
 double Stepper::mean_force_ratio() const {
   const auto& p = m_.particles;
-  std::vector<std::uint8_t> held(p.size(), 0);
-  for (const auto& b : b_.balls)
-    if ((b.fixed | b.prescribed) & (kDofX | kDofY)) held[b.index] = 1;
+  if (held_.size() != p.size()) {  // balls held in x or y are not in the measure
+    held_.assign(p.size(), 0);
+    for (const auto& b : b_.balls)
+      if ((b.fixed | b.prescribed) & (kDofX | kDofY)) held_[b.index] = 1;
+  }
   double unbalanced = 0.0, contact = 0.0;
   std::size_t free_balls = 0, forces = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (held[i]) continue;
-    unbalanced += std::hypot(p.fx[i], p.fy[i]);
+    if (held_[i]) continue;
+    unbalanced += std::sqrt(p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i]);
     ++free_balls;
   }
   for (std::size_t ch = 0; ch < chunk_contact_force_.size(); ++ch) {
@@ -369,7 +374,8 @@ double Stepper::mean_force_ratio() const {
     forces += chunk_contact_count_[ch];
   }
   for (std::size_t s = 0; s < layout_->seams.size(); ++s) {
-    contact += std::hypot(seam_force_[4 * s], seam_force_[4 * s + 1]);
+    contact += std::sqrt(seam_force_[4 * s] * seam_force_[4 * s] +
+                         seam_force_[4 * s + 1] * seam_force_[4 * s + 1]);
     ++forces;
   }
   if (free_balls == 0 || contact == 0.0) return 0.0;

@@ -101,7 +101,8 @@ rule joint_compress:
         f"{JOINT_DIR}/compress/log",
     params:
         resolved=lambda w: study_params.joint_compress_params(config),
-    threads: 1
+    # the longest single job, and nothing else can run beside it: both cores
+    threads: 2
     run:
         stage_runner.run_stage(
             stage="joint_compress", case=JOINT_CASE, executable=input.exe,

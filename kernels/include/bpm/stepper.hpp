@@ -86,6 +86,7 @@ class Stepper {
   std::vector<std::vector<double>> band_total_;  // per chunk: a band's total fx, fy, m
   // statistics of the last step, for static runs (sums per chunk)
   bool measure_ = false;
+  mutable std::vector<std::uint8_t> held_;  // balls with a held x or y (built on first use)
   std::vector<double> chunk_contact_force_;
   std::vector<std::uint32_t> chunk_contact_count_;
 };
