@@ -16,5 +16,8 @@ rule database:
         f"{RESULTS}/results.sqlite",
     log:
         f"{RESULTS}/results.sqlite.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.tool} ingest --db {output} {input.runs} 2> {log}'

@@ -9,5 +9,8 @@ rule figure_wave_speed_vs_frequency:
         f"{RESULTS}/figures/wave_speed_vs_frequency.png",
     log:
         f"{RESULTS}/figures/wave_speed_vs_frequency.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.script} --db {input.db} --out {output} 2> {log}'

@@ -80,6 +80,9 @@ rule joint_packing:
     params:
         resolved=lambda w: study_params.joint_packing_params(config),
     threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
     run:
         stage_runner.run_stage(
             stage="joint_packing", case=JOINT_CASE, executable=input.exe,
@@ -103,6 +106,9 @@ rule joint_compress:
         resolved=lambda w: study_params.joint_compress_params(config),
     # the longest single job, and nothing else can run beside it: both cores
     threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=120,
     run:
         stage_runner.run_stage(
             stage="joint_compress", case=JOINT_CASE, executable=input.exe,
@@ -127,6 +133,9 @@ rule joint_inject:
     log:
         f"{JOINT_DIR}/inject/{{jstress}}/log",
     threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
     run:
         c_p, c_s, source = joint_speeds(list(input.speeds))
         p = study_params.joint_inject_params(config, wildcards.jstress, c_p, c_s)
@@ -153,6 +162,9 @@ rule joint_extract:
     log:
         f"{JOINT_DIR}/waves/{{jstress}}/log",
     threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         with open(input.summary) as h:
             summary = json.load(h)
@@ -180,6 +192,9 @@ rule joint_fit:
     log:
         f"{JOINT_DIR}/ddt/{{jstress}}/log",
     threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         with open(input.summary) as h:
             summary = json.load(h)
@@ -204,6 +219,9 @@ rule joint_summary:
     output:
         summary=f"{JOINT_DIR}/summary/summary.json",
         run=f"{JOINT_DIR}/summary/run.json",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         start = time.monotonic()
         load = lambda path: json.load(open(path))
@@ -229,5 +247,8 @@ rule figure_joint:
         jfig="|".join(JOINT_FIGS),
     log:
         f"{RESULTS}/figures/{{jfig}}.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.script} --joint-dir ' + JOINT_DIR + ' --summary {input.summary} --out {output} 2> {log}'

@@ -14,6 +14,10 @@ rule packing:
         # A change to any value here re-runs this job (and, through its outputs, every later one).
         resolved=lambda w: study_params.packing_params(config, w.case),
     threads: 1
+    resources:
+        # a bpm packing runs the genesis (the paper's took 41 s); a lattice is built in under a second
+        mem_mb=lambda w: 4000 if study_params.is_bpm(config, w.case) else 1000,
+        runtime=lambda w: 60 if study_params.is_bpm(config, w.case) else 10,
     run:
         stage_runner.run_stage(
             stage="packing", case=wildcards.case, executable=input.exe,

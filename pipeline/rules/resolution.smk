@@ -69,6 +69,9 @@ rule calibration_inject:
     params:
         static=lambda w: study_params.calibration_static_params(config, w.case),
     threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
     run:
         static, guess = params.static
         stage_runner.run_stage(
@@ -92,6 +95,9 @@ rule calibration_extract:
     params:
         resolved=lambda w: study_params.extract_params(config),
     threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         stage_runner.run_stage(
             stage="calibration_waves", case=wildcards.case, executable=input.exe,
@@ -104,6 +110,9 @@ rule calibration_speeds:
         waves=f"{RESULTS}/calibration/{{case}}/waves/waves.json",
     output:
         f"{RESULTS}/calibration/{{case}}/speeds.json",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         with open(input.waves) as handle:
             waves = json.load(handle)
@@ -124,6 +133,9 @@ rule resolution_summary:
         f"{RESULTS}/resolution/{{case}}/log",
     params:
         resolved=lambda w: summary_params(w.case),
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         stage_runner.run_stage(
             stage="resolution", case=wildcards.case, executable=input.tool,
@@ -143,6 +155,9 @@ rule resolution_tables:
         f"{RESULTS}/tables/log",
     params:
         results=RESULTS,
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.tool} tables --results {params.results} --out-dir {params.results}/tables 2> {log}'
 
@@ -161,6 +176,9 @@ rule resolution_figure:
         frequency=config["resolution"]["figure_frequency_Hz"],
     wildcard_constraints:
         figure="|".join(FIGURE_SCRIPTS),
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.script} --results {params.results} --frequency {params.frequency} '
         '--out {output} 2> {log}'

@@ -33,6 +33,9 @@ rule uniaxial:
     params:
         resolved=lambda w: uniaxial_params(config),
     threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
     run:
         stage_runner.run_stage(
             stage="uniaxial", case=wildcards.case, executable=input.exe,
@@ -49,5 +52,8 @@ rule figure_uniaxial:
         f"{RESULTS}/figures/uniaxial.png",
     log:
         f"{RESULTS}/figures/uniaxial.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         '{input.script} --out {output} {input.results} 2> {log}'

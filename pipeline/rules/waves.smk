@@ -21,6 +21,9 @@ rule inject:
         static=lambda w: study_params.inject_static_params(
             config, w.case, study_params.frequency_from_label(config, w.freq)),
     threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
     run:
         with open(input.report) as handle:
             report = json.load(handle)
@@ -45,6 +48,9 @@ rule extract:
     params:
         resolved=lambda w: study_params.extract_params(config),
     threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         stage_runner.run_stage(
             stage="waves", case=f"{wildcards.case}/{wildcards.freq}", executable=input.exe,
