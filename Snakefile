@@ -36,6 +36,7 @@ include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
+include: "pipeline/rules/report.smk"
 
 rule all:
     input:
@@ -44,3 +45,4 @@ rule all:
         resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table
         rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled
         joint_outputs(),  # Figs. 16-21: waves across the compressed joint (joint.smk)
+        f"{RESULTS}/report.md",  # every figure and headline number beside the paper's (report.smk)

@@ -4,7 +4,7 @@ import copy
 import pytest
 import yaml
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
+from snakemake.utils import update_config, validate
 
 import study_params
 from conftest import REPO, run_snakemake
@@ -26,7 +26,8 @@ def rejection_message(config):
 def test_paper_and_quick_configs_are_valid():
     validate(paper_config(), SCHEMA)
     quick = paper_config()
-    quick.update(yaml.safe_load((REPO / "configs" / "quick.yaml").read_text()))
+    # key by key, as snakemake --configfile merges it
+    update_config(quick, yaml.safe_load((REPO / "configs" / "quick.yaml").read_text()))
     validate(quick, SCHEMA)
 
 

@@ -1,0 +1,230 @@
+#!/usr/bin/python3
+"""Reproduction report of a bpmwave study: results/<name>/report.md, readable offline.
+
+  report.py --results results/paper --config-json resolved.json --out results/paper/report.md
+
+Reads only what the study wrote under --results (the results database, the summaries and
+the figures) and writes one Markdown file beside the figures it shows:
+  - every figure, captioned with the paper figure it reproduces;
+  - the headline numbers: reproduced value, paper value, tolerance, pass/fail
+    (CHECKS below; a number the study did not produce is listed as "not run");
+  - provenance: git revision, config hash, machine, wall time per stage.
+"""
+import argparse
+import json
+import os
+import platform
+import sqlite3
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from stage_runner import param_hash, write_text_atomic  # noqa: E402
+
+# (file stem, caption). Figures the study did not make are listed as missing.
+FIGURES = [
+    ("fig02_ddt_curves", "Fig. 2: DDT transmission and reflection coefficients at normal incidence"),
+    ("fig03_packing", "Fig. 3: the BPM packing, top and bottom, boundary strips coloured"),
+    ("uniaxial", "Fig. 4a/b: uniaxial test of the BPM, stress-strain and tangent modulus"),
+    ("fig11_ricker", "Fig. 11: the Ricker input velocity and its spectrum"),
+    ("fig12_velocity_along_model", "Fig. 12: velocity records along the model"),
+    ("fig13_velocity_change", "Fig. 13: wave speed against frequency, change from the lowest"),
+    ("fig14_amplitude_decay", "Fig. 14: peak amplitude decay along the model"),
+    ("fig15_amplitude_loss", "Fig. 15: peak-amplitude loss against wavelength / diameter"),
+    ("wave_speed_vs_frequency", "Sect. 2.11: c_p against frequency with the analytic speeds"),
+    ("fig16_velocity_vectors", "Fig. 16: velocity vectors at the joint"),
+    ("fig17_waveforms", "Fig. 17: input, reflected and transmitted waveforms"),
+    ("fig18_reflected_spectra", "Fig. 18: reflected spectra against stress"),
+    ("fig19_transmitted_spectra", "Fig. 19: transmitted spectra against stress"),
+    ("fig20_coefficients", "Fig. 20: transmission and reflection coefficients"),
+    ("fig21_stiffness", "Fig. 21: dynamic (DDT) and static joint stiffness against stress"),
+]
+
+PAPER_C_P = {"bpm": 4191.0, "rectangular": 4819.0, "hexa_kn_ks": 6279.0, "hexa_kn_2.5ks": 5750.0}
+PAPER_LOD = {"bpm": 82.0, "rectangular": 24.0, "hexa_kn_ks": 31.0, "hexa_kn_2.5ks": 42.0}
+
+
+def metrics_of(con, stage):
+    """{case: {metric: value}} of one stage."""
+    out = {}
+    rows = con.execute("SELECT r.case_name, m.name, m.value FROM metrics m JOIN runs r "
+                       "USING (run_id) WHERE r.stage = ?", (stage,))
+    for case, name, value in rows:
+        out.setdefault(case, {})[name] = value
+    return out
+
+
+def row(name, value, paper, tolerance, ok, fmt="{:.4g}"):
+    shown = "not run" if value is None else fmt.format(value)
+    verdict = "–" if value is None or ok is None else ("pass" if ok else "FAIL")
+    return {"name": name, "value": shown, "paper": paper, "tolerance": tolerance,
+            "verdict": verdict}
+
+
+def within(value, target, rel):
+    return None if value is None else abs(value / target - 1.0) <= rel
+
+
+def wave_rows(res):
+    rows = []
+    for case in ("bpm", "rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"):
+        m = res.get(case, {})
+        bpm = case == "bpm"
+        c, ref = m.get("c_p_mean"), m.get("c_p_reference", PAPER_C_P[case])
+        tol = 0.05 if bpm else 0.015
+        basis = "paper" if bpm else f"analytic {ref:.0f}"
+        rows.append(row(f"c_p {case} (m/s)", c, f"{PAPER_C_P[case]:.0f}",
+                        f"±{100 * tol:g} % of {basis}", within(c, ref, tol), "{:.0f}"))
+        d = m.get("dispersion_fmin_fmax")
+        band = (f"{m['dispersion_f_min'] / 1e3:g}–{m['dispersion_f_max'] / 1e3:g} kHz"
+                if d is not None else "")
+        if bpm:
+            ok = None if d is None else (0.0 < d <= 0.06)
+            rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
+                            "+3 %", "rises by a few % (0 to +6 %)", ok, "{:+.2f} %"))
+        else:
+            ok = None if d is None else abs(d) <= 0.015
+            rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
+                            "≤ 1 %", "change within ±1.5 %", ok, "{:+.2f} %"))
+        lod = m.get("lambda_over_d_5pct")
+        rows.append(row(f"λ/d at 5 % loss, {case}", lod, f"{PAPER_LOD[case]:g}", "±25 %",
+                        within(lod, PAPER_LOD[case], 0.25), "{:.1f}"))
+    lods = {c: res.get(c, {}).get("lambda_over_d_5pct") for c in PAPER_LOD}
+    if lods["bpm"] is not None and all(v is not None for v in lods.values()):
+        most = max(lods, key=lambda c: lods[c])
+        rows.append(row("packing needing the most particles per wavelength", None, "BPM",
+                        "the BPM", most == "bpm"))
+        rows[-1]["value"] = most
+        rows[-1]["verdict"] = "pass" if most == "bpm" else "FAIL"
+    return rows
+
+
+def rock_rows(packing, uniaxial, runs):
+    p, u = packing.get("bpm", {}), uniaxial.get("bpm", {})
+    n, por = p.get("n_particles"), p.get("porosity_vessel")
+    e, sd, nu = u.get("E_tangent_mean"), u.get("E_tangent_sd"), u.get("poisson_ratio")
+    gen, uni = runs.get(("packing", "bpm")), runs.get(("uniaxial", "bpm"))
+    return [
+        row("BPM particles N", n, "34,773", "±7 %", within(n, 34773, 0.07), "{:.0f}"),
+        row("BPM porosity (vessel, %)", None if por is None else 100 * por, "14.3 %", "±0.3 %",
+            None if por is None else abs(100 * por - 14.3) <= 0.3, "{:.2f}"),
+        row("BPM floaters (%)", None if not p else 100 * p.get("floater_fraction", 0), "–",
+            "≤ 1 %", None if not p else p.get("floater_fraction", 1) <= 0.01, "{:.2f}"),
+        row("E, tangent mean (GPa)", None if e is None else e / 1e9, "43.5", "±10 %",
+            within(e, 43.5e9, 0.10), "{:.1f}"),
+        row("E spread over 0–120 MPa (sd / mean)", None if e is None else sd / e, "nearly constant",
+            "≤ 10 %", None if e is None else sd / e <= 0.10, "{:.3f}"),
+        row("ν", nu, "0.2", "±0.05", None if nu is None else abs(nu - 0.2) <= 0.05, "{:.3f}"),
+        row("genesis wall time (s)", gen, "–", "< 300 s", None if gen is None else gen < 300,
+            "{:.0f}"),
+        row("uniaxial test wall time (s)", uni, "–", "< 300 s", None if uni is None else uni < 300,
+            "{:.0f}"),
+    ]
+
+
+def joint_rows(summary_path, compress, runs):
+    if not os.path.exists(summary_path):
+        return [row("joint chain (K_T, K_R, energy, dynamic/static)", None, "Figs. 16–21", "–",
+                    None)]
+    with open(summary_path) as handle:
+        s = json.load(handle)
+    rows = []
+    for r in s["rows"]:
+        tag = f"{r['stress_Pa'] / 1e6:g} MPa"
+        for key, name in (("K_T_Pa_per_m", "K_T"), ("K_R_Pa_per_m", "K_R")):
+            k = r[key]
+            rows.append(row(f"{name} at {tag} (GPa/m)", None if k is None else k / 1e9,
+                            "10²–10³", "order of the paper's",
+                            None if k is None else 1e11 <= k <= 1e12, "{:.0f}"))
+        rows.append(row(f"√(R²+T²) at {tag}", r["energy_norm_band"], "1", "±3 % (σ ≥ 5 MPa)",
+                        abs(r["energy_norm_band"] - 1) <= 0.03 if r["stress_Pa"] >= 5e6 else None,
+                        "{:.3f}"))
+        ratio = r["dynamic_over_static_T"]
+        rows.append(row(f"dynamic / static stiffness at {tag}", ratio, "> 1", "> 1",
+                        None if ratio is None else ratio > 1, "{:.2f}"))
+    for name, ok in s["checks"].items():
+        rows.append(row(f"check: {name.replace('_', ' ')}", None, "–", "–", ok))
+        rows[-1]["value"] = "yes" if ok else "no"
+        rows[-1]["verdict"] = "pass" if ok else "FAIL"
+    rise = compress.get("bpm", {}).get("stiffness_rise_1_120MPa")
+    rows.append(row("static tangent stiffness rise 1 → 120 MPa", rise, "rises", "≥ 10×",
+                    None if rise is None else rise >= 10, "{:.1f}×"))
+    wall = runs.get(("joint_compress", "bpm"))
+    rows.append(row("joint compression wall time (s)", wall, "–", "< 600 s",
+                    None if wall is None else wall < 600, "{:.0f}"))
+    series = s.get("wave_series_wall_time_s")
+    rows.append(row("six-stress wave series wall time (s)", series, "–", "< 300 s",
+                    None if series is None else series < 300, "{:.0f}"))
+    return rows
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as handle:
+            for line in handle:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{platform.node()}: {cpu}, {os.cpu_count()} cores, {platform.platform()}"
+
+
+def table(rows):
+    lines = ["| quantity | reproduced | paper | tolerance | verdict |", "|---|---|---|---|---|"]
+    lines += [f"| {r['name']} | {r['value']} | {r['paper']} | {r['tolerance']} | {r['verdict']} |"
+              for r in rows]
+    return lines
+
+
+def build(results, config):
+    con = sqlite3.connect(os.path.join(results, "results.sqlite"))
+    runs = {(st, case): wall for st, case, wall in
+            con.execute("SELECT stage, case_name, wall_time_s FROM runs")}
+    res, pack = metrics_of(con, "resolution"), metrics_of(con, "packing")
+    uni, comp = metrics_of(con, "uniaxial"), metrics_of(con, "joint_compress")
+    revs = sorted({r for (r,) in con.execute("SELECT DISTINCT git_rev FROM runs") if r})
+    stages = con.execute("SELECT stage, COUNT(*), SUM(wall_time_s) FROM runs GROUP BY stage "
+                         "ORDER BY stage").fetchall()
+    config_hash = param_hash(config)[:16]
+    out = [f"# bpmwave reproduction report: `{config.get('name', '?')}`", "",
+           "Reproduces Resende, Lamas, Lemos & Calçada (2010), *Micromechanical Modelling of "
+           "Stress Waves in Rock and Rock Fractures*, Rock Mech Rock Eng 43:741–761. Every "
+           "number below is read from this study's results database and summaries.", "",
+           "## Headline numbers", "", "### Waves in the four packings (Sect. 2.10–2.13)", ""]
+    out += table(wave_rows(res))
+    out += ["", "### The BPM rock (Sect. 2.1–2.3)", ""]
+    out += table(rock_rows(pack, uni, runs))
+    out += ["", "### The joint (Sect. 3–4)", ""]
+    out += table(joint_rows(os.path.join(results, "joint", "summary", "summary.json"), comp, runs))
+    out += ["", "Absorbing-boundary efficiency and the linear-interface DDT verification are "
+            "proven by the unit tests (`ctest -R 'AbsorbingBoundary|LinearInterface'`), not by "
+            "this study.", "", "## Figures", ""]
+    for stem, caption in FIGURES:
+        path = os.path.join(results, "figures", f"{stem}.png")
+        if os.path.exists(path):
+            out += [f"**{caption}**", "", f"![{caption}](figures/{stem}.png)", ""]
+        else:
+            out += [f"*{caption}: not made by this study (its stage is disabled in the config).*", ""]
+    out += ["## Provenance", "", f"- git revision(s): {', '.join(revs) or 'unknown'}",
+            f"- config hash (sha256 of the resolved config, first 16 hex): `{config_hash}`",
+            f"- machine: {machine()}", "", "| stage | runs | wall time (s) |", "|---|---|---|"]
+    out += [f"| {st} | {n} | {wall or 0:.1f} |" for st, n, wall in stages]
+    total = sum(wall or 0 for _, _, wall in stages)
+    out += [f"| all | {sum(n for _, n, _ in stages)} | {total:.1f} |", ""]
+    return "\n".join(out) + "\n"
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--results", required=True, help="the study's results directory")
+    parser.add_argument("--config-json", required=True, help="the resolved config (JSON)")
+    parser.add_argument("--out", required=True, help="report to write (Markdown)")
+    args = parser.parse_args(argv)
+    with open(args.config_json) as handle:
+        config = json.load(handle)
+    write_text_atomic(args.out, build(args.results, config))
+
+
+if __name__ == "__main__":
+    main()
