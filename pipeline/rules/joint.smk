@@ -31,6 +31,8 @@ JOINT_CASE = JOINT["case"]
 JOINT_ON = JOINT.get("enabled", True) and JOINT_CASE in config["packings"]
 JOINT_STRESS = [study_params.stress_label(s) for s in JOINT["stresses_Pa"]]
 JOINT_DIR = f"{RESULTS}/joint"
+# static figures, from the compression result alone (rule figure_joint_static)
+JOINT_STATIC_FIGS = ["fig06_joint_surface", "fig09_closure", "fig10_contact_maps"]
 JOINT_FIGS = ["fig16_velocity_vectors", "fig17_waveforms", "fig18_reflected_spectra",
               "fig19_transmitted_spectra", "fig20_coefficients", "fig21_stiffness"]
 
@@ -41,7 +43,7 @@ wildcard_constraints:
 def joint_outputs():
     if not JOINT_ON:
         return []
-    return [f"{RESULTS}/figures/{name}.png" for name in JOINT_FIGS]
+    return [f"{RESULTS}/figures/{name}.png" for name in JOINT_STATIC_FIGS + JOINT_FIGS]
 
 
 def joint_run_files(wildcards=None):
@@ -252,3 +254,20 @@ rule figure_joint:
         runtime=10,
     shell:
         '{input.script} --joint-dir ' + JOINT_DIR + ' --summary {input.summary} --out {output} 2> {log}'
+
+
+rule figure_joint_static:
+    input:
+        script=os.path.join(REPO, "pipeline/figures/{sfig}.py"),
+        compress=f"{JOINT_DIR}/compress/result.json",
+    output:
+        f"{RESULTS}/figures/{{sfig}}.png",
+    wildcard_constraints:
+        sfig="|".join(JOINT_STATIC_FIGS),
+    log:
+        f"{RESULTS}/figures/{{sfig}}.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        '{input.script} --compress {input.compress} --out {output} 2> {log}'
