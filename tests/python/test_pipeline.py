@@ -61,7 +61,7 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
     assert planned_jobs(plan.stdout) == {"all": 1, "database": 1, "extract": 3 * len(QUICK_FREQS),
                                          "figure_wave_speed_vs_frequency": 1,
                                          "resolution_summary": 3, "resolution_tables": 1,
-                                         "resolution_figure": 5}
+                                         "resolution_figure": 5, "report": 1}
 
     # A specimen change re-runs everything downstream of the packings.
     taller = write_yaml("taller.yaml", {"specimen": {"height_m": 0.25}})
