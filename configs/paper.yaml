@@ -76,12 +76,10 @@ resolution:
 
 # Waves across the compressed joint (issue 6, Sect. 3-4; pipeline/rules/joint.smk).
 joint:
-  # Off at paper size. Run there (2026-12-15), the chain builds and compresses the
-  # 45k-ball specimens (20.6 min for both), but the cut leaves two unmated faces with
-  # 2 joint contacts at 1 MPa and 8 at 120 MPa (static stiffness 39 -> 210 GPa/m), and
-  # the static-to-dynamic transition does not get quiet (RMS 0.63 mm/s after 12 rounds,
-  # limit 0.088). The quick config runs the whole chain in CI.
-  enabled: false
+  # On: Figs. 6, 9, 10a and 16-21 at paper size (about 19 min of the main job on 2 cores).
+  # The cut leaves unmated faces touching at 2-8 points, so the static stiffness rises 5.4x
+  # (not 10x) and several issue-6 checks fail; the report lists each (README, Status).
+  enabled: true
   case: bpm
   width_m: 0.09
   # Taller than the paper's 0.6 m so the reflected wave's echo off the held bottom strip
@@ -104,8 +102,10 @@ joint:
   snapshot_half_band_m: 0.02
   c_p_m_s: 4191.0
   c_s_m_s: 2560.0
-  transition: {mass_scale_start: 100.0, stages: 5, steps_per_stage: 400, damping: 0.7,
-               decay_steps: 1000, quiet_steps: 400, quiet_fraction: 0.01, max_rounds: 12}
+  # Sized for the 45k-ball specimen: with 400 / 1000 / 400 steps the jointed model was
+  # still at 0.63 mm/s after 12 rounds; with these it is quiet after 8-9 rounds.
+  transition: {mass_scale_start: 100.0, stages: 5, steps_per_stage: 2000, damping: 0.7,
+               decay_steps: 4000, quiet_steps: 1000, quiet_fraction: 0.01, max_rounds: 16}
   window_pre_periods: 0.9
   window_length_periods: 1.8
   taper: 0.05
