@@ -124,16 +124,6 @@ ProbePositions joint_probe_positions(const Model& jointed, const JointInjectPara
 
 namespace {
 
-std::uint32_t nearest_ball(const Particles& p, double x, double y) {
-  std::uint32_t best = 0;
-  double best_d = kInf;
-  for (std::uint32_t i = 0; i < p.size(); ++i) {
-    const double d = std::hypot(p.x[i] - x, p.y[i] - y);
-    if (d < best_d) { best_d = d; best = i; }
-  }
-  return best;
-}
-
 // The transition of the header comment; returns its report or throws.
 TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
                         const std::vector<double>& inv_mass, const std::vector<double>& inv_inertia,

@@ -58,6 +58,16 @@ Box bounding_box(const Particles& p) {
   return b;
 }
 
+std::uint32_t nearest_ball(const Particles& p, double x, double y) {
+  std::uint32_t best = 0;
+  double best_d = kInf;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const double d = std::hypot(p.x[i] - x, p.y[i] - y);
+    if (d < best_d) { best_d = d; best = i; }
+  }
+  return best;
+}
+
 static double overlap_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
   return p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
 }

@@ -49,17 +49,6 @@ GroupMask add_group(Model& m, const std::string& name, Pred pred) {
   return bit;
 }
 
-// The ball nearest to (x, y).
-inline std::uint32_t nearest_ball(const Particles& p, double x, double y) {
-  std::uint32_t best = 0;
-  double best_d = INFINITY;
-  for (std::uint32_t i = 0; i < p.size(); ++i) {
-    const double d = std::hypot(p.x[i] - x, p.y[i] - y);
-    if (d < best_d) { best_d = d; best = i; }
-  }
-  return best;
-}
-
 // Kinetic energy (J) of the velocities v = (a + b) / 2, per ball, with the
 // integrator's masses: with a, b the half-step velocities before and after
 // a step this is the kinetic energy at the time of the positions.

@@ -100,7 +100,7 @@ ColumnRun run_column(double height, Wave wave, Top top_kind, long n_steps) {
   auto b = build_boundaries(m, bcs);
   Stepper stepper(m, StepSettings{.dt = kDt}, std::move(b));
   const auto& p = m.particles;
-  const auto probe = test::nearest_ball(p, 0.5 * (box.xmin + box.xmax), box.ymin + kProbeHeight);
+  const auto probe = bpm::nearest_ball(p, 0.5 * (box.xmin + box.xmax), box.ymin + kProbeHeight);
   ColumnRun r{{}, p.x[probe], p.y[probe]};
   r.v.reserve(n_steps);
   for (long n = 0; n < n_steps; ++n) {

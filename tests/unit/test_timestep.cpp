@@ -54,7 +54,7 @@ int contacts_of(const Model& m, std::uint32_t b) {
 
 std::uint32_t middle_ball(const Model& m) {
   const Box box = bounding_box(m.particles);
-  return test::nearest_ball(m.particles, 0.5 * (box.xmin + box.xmax), 0.5 * (box.ymin + box.ymax));
+  return bpm::nearest_ball(m.particles, 0.5 * (box.xmin + box.xmax), 0.5 * (box.ymin + box.ymax));
 }
 
 // By hand: one interior ball, m = rho pi r^2 t, I = m r^2/2, n contacts.

@@ -41,6 +41,8 @@ struct Box {
   double height() const { return ymax - ymin; }
 };
 Box bounding_box(const Particles& p);
+// Index of the ball whose centre is nearest to (x, y) m; 0 for an empty set.
+std::uint32_t nearest_ball(const Particles& p, double x, double y);
 
 // Critical central-difference timestep, the PFC estimate
 //   dt_crit = min_i min( sqrt(m_i / sum_c (kn+ks)),  sqrt(I_i / sum_c ks r_i^2) )
