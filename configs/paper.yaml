@@ -88,8 +88,11 @@ joint:
   # band 0: only the balls of touching or bonded cross pairs go (the thinnest cut)
   cut: {height_fraction: 0.5, band_half_width_m: 0.0, wall_gap_m: 1.33e-3, d_ki: 0.01,
         d_kf: 1.0, d_radius: 0.1, friction: 0.5}
+  # The wave stresses' states are relaxed ten times tighter: it shortens their quiet transition
+  # from 30,000 to 20,000 steps (measured at 120 MPa) for 5,600 static steps each.
   compression: {stress_min_Pa: 5.0e+5, stress_max_Pa: 1.2e+8, n_increments: 12,
-                equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7}
+                equilibrium_ratio: 1.0e-4, required_equilibrium_ratio: 1.0e-5,
+                max_steps_per_increment: 200000, damping: 0.7}
   stresses_Pa: [1.0e+6, 5.0e+6, 1.75e+7, 2.5e+7, 8.0e+7, 1.2e+8]
   frequency_Hz: 15000
   amplitude_m_s: 8.8e-3
@@ -102,9 +105,10 @@ joint:
   snapshot_half_band_m: 0.02
   c_p_m_s: 4191.0
   c_s_m_s: 2560.0
-  # Sized for the 45k-ball specimen: with 400 / 1000 / 400 steps the jointed model was
-  # still at 0.63 mm/s after 12 rounds; with these it is quiet after 8-9 rounds.
-  transition: {mass_scale_start: 100.0, stages: 5, steps_per_stage: 2000, damping: 0.7,
+  # Sized for the 45k-ball specimen (measured at 120 MPa from a 1e-4 state): damping 0.3
+  # settles in 30,000 steps where 0.7 takes 45,000, and a long mass ramp (100x over 10,000
+  # steps) saves nothing, so the ramp is short (4x, 2x, 1x).
+  transition: {mass_scale_start: 4.0, stages: 3, steps_per_stage: 500, damping: 0.3,
                decay_steps: 4000, quiet_steps: 1000, quiet_fraction: 0.01, max_rounds: 16}
   window_pre_periods: 0.9
   window_length_periods: 1.8
@@ -112,3 +116,9 @@ joint:
   pad_factor: 8
   f_max_Hz: 60000
   band_fraction: 0.1
+
+# Absorbing top and DDT on linear interfaces of known K (pipeline/rules/verification.smk):
+# narrow columns of the rectangular packing, about a minute on one core.
+verification:
+  enabled: true
+  stiffness_over_omega_Z: [0.1, 1.0, 3.0]

@@ -246,7 +246,6 @@ def joint_inject_params(config, label, c_p, c_s):
     stress = next(s for s in j["stresses_Pa"] if stress_label(s) == label)
     f = j["frequency_Hz"]
     duration = 2 * j["shift_periods"] / f + j["duration_height_factor"] * j["height_m"] / c_p
-    c = j["compression"]
     return {
         "mode": "joint", "stress_Pa": stress, "frequency_Hz": f,
         "amplitude_m_s": j["amplitude_m_s"], "shift_periods": j["shift_periods"],
@@ -257,8 +256,6 @@ def joint_inject_params(config, label, c_p, c_s):
         "absorb_cp_m_s": c_p, "absorb_cs_m_s": c_s, "record_every": j["record_every"],
         "snapshot_half_band_m": j["snapshot_half_band_m"],
         "transition": dict(j["transition"]),
-        "reference": {"equilibrium_ratio": c["equilibrium_ratio"],
-                      "max_steps": c["max_steps_per_increment"], "damping": c["damping"]},
     }
 
 

@@ -3,17 +3,13 @@
 // Without a "mode" key in the parameters: the wave test of bpm/wave.hpp on
 // --state. With "mode": "joint": waves across the compressed joint
 // (bpm/joint_dynamic.hpp). --state is the compressed jointed state; the
-// reference is --reference-state, the intact specimen unloaded (the packing
-// state), compressed here to the same stress_Pa with the joint compression's
-// boundaries (bpm/joint_compress.hpp). Both runs get the same transition and
-// pulse and record at the same positions; --traces and --reference-traces
+// reference is --reference-state, the intact specimen compressed to the same
+// stress_Pa (`compress` mode joint writes it as states/intact/<stress>MPa.bin,
+// bpm/joint_compress.hpp). Both runs get the same transition and pulse and record at the same positions; --traces and --reference-traces
 // are the inputs of `extract-waves` joint mode, --snapshots the velocity
 // snapshots of the joint run around the joint while the wave crosses it.
-#include <chrono>
-
 #include "app_main.hpp"
 #include "bpm/io.hpp"
-#include "bpm/joint_compress.hpp"
 #include "bpm/joint_dynamic.hpp"
 #include "bpm/wave.hpp"
 
@@ -26,23 +22,11 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
     throw bpm::InputError(
         "mode \"joint\" needs --reference-state, --reference-traces and --snapshots");
   const auto p = bpm::JointInjectParams::from_json(j);
-  if (!j.contains("reference") || !j.at("reference").is_object())
-    throw bpm::InputError("missing parameter object 'reference'");
-  const auto& rj = j.at("reference");
-  bpm::reject_unknown_keys(rj, {"equilibrium_ratio", "max_steps", "damping"},
-                           "dynamic-inject (joint mode, reference)");
-  bpm::JointCompressParams cp;
-  cp.stresses = {p.stress};
-  cp.relax.ratio = bpm::require_positive(rj, "equilibrium_ratio", 0.1);
-  cp.relax.max_steps = bpm::require_integer(rj, "max_steps", 100, 100000000);
-  cp.relax.damping = bpm::require_number(rj, "damping", 0.0, 0.99);
-
   auto jointed = bpm::load_state(state);
   auto intact = bpm::load_state(reference_state);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto ref_compress = bpm::compress_normal(intact, cp);
-  const double compress_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (intact.particles.size() < jointed.particles.size())
+    throw bpm::InputError("--reference-state has fewer balls than --state: it is not the intact "
+                          "specimen of the jointed one");
 
   const auto probes = bpm::joint_probe_positions(jointed, p);
   const double hj = bpm::joint_line_height(jointed);
@@ -77,15 +61,11 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
       {"n_particles_reference", intact.particles.size()},
       {"transition", tj.to_json()},
       {"reference_transition", tr.to_json()},
-      {"reference_compression", {{"steps", ref_compress[0].relax.steps},
-                                 {"ratio", ref_compress[0].relax.ratio},
-                                 {"wall_time_s", compress_wall}}},
       {"probe_match_max_m", ref_run.traces.meta["probe_match_max_m"]},
       {"metrics",
        {metric("wall_time", joint_run.wall_time_s + ref_run.wall_time_s, "s"),
         metric("wall_time_joint", joint_run.wall_time_s, "s"),
         metric("wall_time_reference", ref_run.wall_time_s, "s"),
-        metric("wall_time_reference_compression", compress_wall, "s"),
         metric("ns_per_particle_step", ns, "ns"),
         metric("quiet_rms_velocity", tj.rms_velocity, "m/s"),
         metric("quiet_rms_over_amplitude", tj.rms_velocity / p.amplitude, "1"),
@@ -107,7 +87,7 @@ int main(int argc, char** argv) {
   app.add_option("--traces", traces, "trace file to write (BPMTRACE)")->required();
   app.add_option("--summary", summary, "run summary to write (JSON)")->required();
   app.add_option("--reference-state", reference_state,
-                 "joint mode: the intact specimen, unloaded (BPMSTATE)");
+                 "joint mode: the intact specimen at the same stress (BPMSTATE)");
   app.add_option("--reference-traces", reference_traces,
                  "joint mode: trace file of the intact reference run to write (BPMTRACE)");
   app.add_option("--snapshots", snapshots,

@@ -14,7 +14,8 @@ namespace bpm {
 
 JointCompressParams JointCompressParams::from_json(const json& j) {
   reject_unknown_keys(j, {"stress_min_Pa", "stress_max_Pa", "n_increments", "required_Pa",
-                          "equilibrium_ratio", "max_steps_per_increment", "damping"},
+                          "equilibrium_ratio", "required_equilibrium_ratio",
+                          "max_steps_per_increment", "damping"},
                       "joint compression");
   JointCompressParams p;
   const double lo = require_positive(j, "stress_min_Pa", 1e10);
@@ -22,7 +23,8 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   const auto n = require_integer(j, "n_increments", 2, 10000);
   for (long long k = 0; k < n; ++k)
     p.stresses.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (n - 1)));
-  for (double s : require_number_list(j, "required_Pa", lo, hi)) p.stresses.push_back(s);
+  p.required = require_number_list(j, "required_Pa", lo, hi);
+  for (double s : p.required) p.stresses.push_back(s);
   std::sort(p.stresses.begin(), p.stresses.end());
   // merge stresses closer than 0.1 % (a required one lands on the grid)
   std::vector<double> merged;
@@ -30,9 +32,18 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
     if (merged.empty() || s > merged.back() * 1.001) merged.push_back(s);
   p.stresses = merged;
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
+  p.required_ratio = j.contains("required_equilibrium_ratio")
+                         ? require_number(j, "required_equilibrium_ratio", 1e-9, p.relax.ratio)
+                         : p.relax.ratio;
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   return p;
+}
+
+bool JointCompressParams::is_required(double stress) const {
+  for (double s : required)
+    if (std::abs(stress - s) <= 1e-3 * s) return true;
+  return false;
 }
 
 namespace {
@@ -88,7 +99,9 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     Stepper stepper(m, static_step_settings(jp.relax.damping), std::move(boundaries));
     CompressionPoint pt;
     pt.stress = stress;
-    pt.relax = relax(stepper, jp.relax, "compress " + std::to_string(stress / 1e6) + " MPa");
+    RelaxSettings settings = jp.relax;
+    if (jp.is_required(stress)) settings.ratio = jp.required_ratio;
+    pt.relax = relax(stepper, settings, "compress " + std::to_string(stress / 1e6) + " MPa");
     if (!pt.relax.converged)
       throw SimulationError("joint compression at " + std::to_string(stress / 1e6) +
                             " MPa did not reach equilibrium in " +
@@ -163,16 +176,21 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir) 
       throw InputError(std::string("missing parameter object '") + key + "'");
   const auto cp = JointCompressParams::from_json(j.at("compression"));
   const auto jp = JointParams::from_json(j.at("joint"), m);
-  std::filesystem::create_directories(out_dir + "/states");
+  std::filesystem::create_directories(out_dir + "/states/intact");
+  auto state_path = [&](const char* sub, double stress) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/%gMPa.bin", std::round(stress / 1e4) / 100.0);
+    return out_dir + sub + name;
+  };
   Model intact = m;
   json cut = cut_joint(m, jp);
   save_state(out_dir + "/jointed.bin", m);
-  const auto reference = compress_normal(intact, cp);
+  const auto reference = compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
+    if (cp.is_required(pt.stress)) save_state(state_path("/states/intact", pt.stress), model);
+  });
   json maps = json::array();
   const auto points = compress_normal(m, cp, [&](const Model& model, const CompressionPoint& pt) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/states/%gMPa.bin", std::round(pt.stress / 1e4) / 100.0);
-    save_state(out_dir + name, model);
+    save_state(state_path("/states", pt.stress), model);
     maps.push_back({{"stress_Pa", pt.stress}, {"map", joint_contact_map(model)}});
   });
   json report = closure_report(points, reference);

@@ -37,7 +37,7 @@ JointInjectParams JointInjectParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stress_Pa", "frequency_Hz", "amplitude_m_s", "shift_periods",
                           "dt_s", "duration_s", "input_height_m", "reflected_offset_m",
                           "top_offset_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
-                          "record_every", "snapshot_half_band_m", "transition", "reference"},
+                          "record_every", "snapshot_half_band_m", "transition"},
                       "dynamic-inject (joint mode)");
   JointInjectParams p;
   p.stress = require_positive(j, "stress_Pa", 1e10);

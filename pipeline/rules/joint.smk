@@ -4,10 +4,11 @@
 #                   the paper study's is taller than 600 mm);
 #   joint_compress  compress mode joint: cut the joint, load the intact copy and the jointed
 #                   specimen through the schedule (static tangent stiffness, Figs. 9-10), with
-#                   the wave stresses in the schedule so their states are saved;
+#                   the wave stresses in the schedule so their states are saved, jointed and
+#                   intact (states/intact/, the wave runs' reference);
 #   joint_inject    per wave stress: static -> dynamic transition and the 15 kHz Ricker pulse,
-#                   on the jointed state and on the intact reference compressed to the same
-#                   stress (dynamic-inject mode joint);
+#                   on the jointed state and on the intact state at the same stress
+#                   (dynamic-inject mode joint);
 #   joint_extract   extract-waves mode joint (input, reflected, transmitted, spectra);
 #   joint_fit       fit-ddt (K_T, K_R, T, R, energy balance, group delay);
 #   joint_summary   the per-stress table with the static tangent stiffness and the checks of
@@ -100,6 +101,7 @@ rule joint_compress:
     output:
         result=f"{JOINT_DIR}/compress/result.json",
         states=expand(f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin", jstress=JOINT_STRESS),
+        intact=expand(f"{JOINT_DIR}/compress/states/intact/{{jstress}}MPa.bin", jstress=JOINT_STRESS),
         params=f"{JOINT_DIR}/compress/params.json",
         run=f"{JOINT_DIR}/compress/run.json",
     log:
@@ -123,7 +125,7 @@ rule joint_inject:
     input:
         exe=os.path.join(BIN, "dynamic-inject"),
         state=f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin",
-        reference=f"{JOINT_DIR}/packing/state.bin",
+        reference=f"{JOINT_DIR}/compress/states/intact/{{jstress}}MPa.bin",
         speeds=joint_speeds_input,
     output:
         traces=f"{JOINT_DIR}/inject/{{jstress}}/traces.bin",
@@ -134,7 +136,9 @@ rule joint_inject:
         run=f"{JOINT_DIR}/inject/{{jstress}}/run.json",
     log:
         f"{JOINT_DIR}/inject/{{jstress}}/log",
-    threads: 1
+    # both cores for one run: 1.9x on two threads, where two one-thread runs side by side
+    # contend for memory bandwidth (49 ns per ball-step each, against 35 ns alone)
+    threads: 2
     resources:
         mem_mb=2000,
         runtime=30,

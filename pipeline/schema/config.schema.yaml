@@ -237,6 +237,29 @@ properties:
         maximum: 1.0e+6
         default: 10000
 
+  verification:
+    description: >
+      The absorbing top's reflection and the DDT fit on linear interfaces of known stiffness,
+      in narrow columns of the rectangular packing (pipeline/verification_params.py); needs
+      packings.rectangular.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        description: Run the verification stage.
+        type: boolean
+        default: true
+      stiffness_over_omega_Z:
+        description: Imposed interface stiffnesses, as K / (omega Z) at 15 kHz (issue 6 asks for 0.1 to 3).
+        unit: '1'
+        type: array
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100.0
+        default: [0.1, 1.0, 3.0]
+
   uniaxial:
     description: >
       Uniaxial compression of every kind bpm packing (Sect. 2.3, Fig. 4;
@@ -464,6 +487,7 @@ properties:
           n_increments: 12
           equilibrium_ratio: 0.0001
           max_steps_per_increment: 200000
+          required_equilibrium_ratio: 0.0001
           damping: 0.7
         additionalProperties: false
         properties:
@@ -493,6 +517,14 @@ properties:
             unit: '1'
             type: number
             minimum: 1.0e-12
+            maximum: 0.1
+            default: 0.0001
+          required_equilibrium_ratio:
+            description: 'Equilibrium ratio at the required (wave) stresses, at most equilibrium_ratio:
+              a tighter static state shortens the wave runs'' quiet transition (JointCompressParams).'
+            unit: '1'
+            type: number
+            minimum: 1.0e-09
             maximum: 0.1
             default: 0.0001
           max_steps_per_increment:

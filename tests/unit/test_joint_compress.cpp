@@ -3,6 +3,8 @@
 // tangent stiffness grows with stress, and joint contacts are created.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "bpm/genesis.hpp"
 #include "bpm/joint.hpp"
 #include "bpm/joint_compress.hpp"
@@ -27,7 +29,8 @@ bpm::json test_params() {
                      {"d_radius", 0.1}, {"friction", 0.5}}},
           {"compression", {{"stress_min_Pa", 0.5e6}, {"stress_max_Pa", 120e6},
                            {"n_increments", 8}, {"required_Pa", {1e6, 120e6}},
-                           {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 200000},
+                           {"equilibrium_ratio", 1e-4}, {"required_equilibrium_ratio", 1e-5},
+                           {"max_steps_per_increment", 200000},
                            {"damping", 0.7}}}};
 }
 
@@ -52,11 +55,34 @@ TEST(JointCompression, ClosureIsHyperbolicAndContactsGrow) {
   EXPECT_GT(k_high, 10.0 * k_low);
   EXPECT_GT(pts.back()["joint_contacts"].get<int>(), pts.front()["joint_contacts"].get<int>());
   EXPECT_GT(pts.back()["second_branch_contacts"].get<int>(), 0);
+  // the wave runs' states: jointed at every point, intact at the required ones only
+  EXPECT_TRUE(std::filesystem::exists(dir + "/states/0.5MPa.bin"));
+  for (const char* s : {"1MPa", "120MPa"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/states/intact/" + std::string(s) + ".bin")) << s;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/states/intact/0.5MPa.bin"));
+}
+
+TEST(JointCompression, RequiredStatesAreRelaxedTighter) {
+  auto m = small_rock();
+  auto j = test_params()["compression"];
+  j["n_increments"] = 2;
+  j["required_Pa"] = {1e6};
+  const auto p = bpm::JointCompressParams::from_json(j);
+  EXPECT_TRUE(p.is_required(1e6));
+  EXPECT_FALSE(p.is_required(0.5e6));
+  const auto pts = bpm::compress_normal(m, p);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_LT(pts[0].relax.ratio, 1e-4);
+  EXPECT_GE(pts[0].relax.ratio, 1e-5);  // 0.5 MPa: not required, stops at the usual ratio
+  EXPECT_LT(pts[1].relax.ratio, 1e-5);  // 1 MPa: required
 }
 
 TEST(JointCompression, BadScheduleIsRefused) {
   auto j = test_params()["compression"];
   j["stress_max_Pa"] = 0.1e6;  // below stress_min_Pa
+  EXPECT_THROW(bpm::JointCompressParams::from_json(j), bpm::InputError);
+  j = test_params()["compression"];
+  j["required_equilibrium_ratio"] = 1e-3;  // looser than equilibrium_ratio
   EXPECT_THROW(bpm::JointCompressParams::from_json(j), bpm::InputError);
   auto m = small_rock();
   auto p = test_params();

@@ -21,7 +21,16 @@ namespace bpm {
 
 struct JointCompressParams {
   std::vector<double> stresses;  // Pa, increasing, compression positive
+  std::vector<double> required;  // Pa, the stresses whose intact states are kept too
   RelaxSettings relax;
+  // Mean force ratio at the required stresses, which start the wave runs:
+  // a static residual R leaves long-wavelength motion of order R once the
+  // masses are physical and damping is off, and the quiet transition of
+  // joint_dynamic.hpp then pays for it. Measured on the 45k-ball specimen at
+  // 120 MPa: from R = 1e-4 the transition takes 30,000 steps, from 1e-5
+  // 20,000, and relaxing from 1e-4 to 1e-5 costs 5,600 static steps.
+  double required_ratio = 1e-4;
+  bool is_required(double stress) const;
   // schedule: n_increments stresses spaced geometrically from stress_min to
   // stress_max (denser at low stress), merged with the required stresses
   static JointCompressParams from_json(const json& j);
@@ -49,8 +58,9 @@ json closure_report(const std::vector<CompressionPoint>& joint,
 // The whole joint test of `compress --params {mode: joint, joint: {...},
 // compression: {...}}`: cuts the joint into the intact specimen `m`, loads a
 // copy of the intact specimen and then the jointed one through the same
-// schedule, writes <out_dir>/states/<stress>MPa.bin after every increment,
-// and returns the closure report with the joint report and contact maps.
+// schedule, writes <out_dir>/states/<stress>MPa.bin after every increment
+// (and <out_dir>/states/intact/<stress>MPa.bin, the intact specimen, at the
+// required stresses: the wave runs' unjointed reference), and returns the closure report with the joint report and contact maps.
 json run_joint_compression(Model& m, const json& params, const std::string& out_dir);
 
 // Joint-law contacts of the model now: wall-ball positions in contact and in
