@@ -34,6 +34,7 @@ include: "pipeline/rules/waves.smk"
 include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
+include: "pipeline/rules/verification.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
 include: "pipeline/rules/report.smk"
@@ -45,4 +46,5 @@ rule all:
         resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table
         rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled
         joint_outputs(),  # Figs. 16-21: waves across the compressed joint (joint.smk)
+        verification_outputs(),  # absorbing top and linear-interface DDT (verification.smk)
         f"{RESULTS}/report.md",  # every figure and headline number beside the paper's (report.smk)

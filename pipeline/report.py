@@ -160,6 +160,25 @@ def joint_rows(summary_path, compress, runs):
     return rows
 
 
+def verification_rows(summary_path):
+    if not os.path.exists(summary_path):
+        return [row("absorbing efficiency and linear-interface DDT", None, "> 99 %", "–", None)]
+    with open(summary_path) as handle:
+        s = json.load(handle)
+    eff = s["absorbing"]["efficiency"]
+    rows = [row("absorbing efficiency, P at normal incidence (%)", 100 * eff, "> 99 %", "> 99 %",
+                eff > 0.99, "{:.3f}")]
+    for r in s["interfaces"]:
+        tag = f"K = {r['K_over_omega_Z']:g} ωZ"
+        for key, name in (("error_T", "K_T"), ("error_R", "K_R")):
+            rows.append(row(f"linear interface {tag}: {name} error (%)", 100 * r[key], "–",
+                            "±3 %", abs(r[key]) <= 0.03, "{:+.2f}"))
+        e = r["max_energy_error_band"]
+        rows.append(row(f"linear interface {tag}: max \\|R²+T²−1\\| in band (%)", 100 * e, "–",
+                        "< 1 %", e < 0.01, "{:.2f}"))
+    return rows
+
+
 def machine():
     cpu = platform.processor() or platform.machine()
     try:
@@ -200,9 +219,10 @@ def build(results, config):
     out += table(rock_rows(pack, uni, runs))
     out += ["", "### The joint (Sect. 3–4)", ""]
     out += table(joint_rows(os.path.join(results, "joint", "summary", "summary.json"), comp, runs))
-    out += ["", "Absorbing-boundary efficiency and the linear-interface DDT verification are "
-            "proven by the unit tests (`ctest -R 'AbsorbingBoundary|LinearInterface'`), not by "
-            "this study.", "", "## Figures", ""]
+    out += ["", "### Verification (no paper needed; pipeline/rules/verification.smk)", ""]
+    out += table(verification_rows(os.path.join(results, "verification", "summary",
+                                                 "summary.json")))
+    out += ["", "## Figures", ""]
     for stem, caption in FIGURES:
         path = os.path.join(results, "figures", f"{stem}.png")
         if os.path.exists(path):

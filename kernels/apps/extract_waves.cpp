@@ -1,6 +1,8 @@
 // extract-waves: arrival times, peak amplitudes and wave speed from traces
 // (mode "speed"), or the input, reflected and transmitted waves across a
-// joint and their spectra (mode "joint", see bpm/joint_waves.hpp).
+// joint and their spectra (mode "joint", see bpm/joint_waves.hpp), or the
+// reflection of the absorbing top against a taller reference column (mode
+// "reflection", bpm/signal.hpp).
 #include "app_main.hpp"
 #include "bpm/joint_waves.hpp"
 #include "bpm/signal.hpp"
@@ -56,17 +58,37 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
             {{"name", "amplitude_loss_1_5"}, {"value", loss}, {"unit", "1"}}}}};
 }
 
+bpm::json reflection(const bpm::Traces& t, const bpm::Traces& ref, const bpm::json& j) {
+  bpm::reject_unknown_keys(j, {"mode", "section"}, "extract-waves (mode reflection)");
+  const auto nmax = static_cast<long long>(bpm::section_count(t)) - 1;
+  const auto k = static_cast<std::size_t>(bpm::require_integer(j, "section", 0, nmax));
+  const auto r = bpm::boundary_reflection(t, ref, k, "vy");
+  auto metric = [](const char* name, double v, const char* unit) {
+    return bpm::json{{"name", name}, {"value", v}, {"unit", unit}};
+  };
+  return {{"section_height_m", bpm::section_height(t, k)},
+          {"frequency_Hz", t.meta.value("frequency_Hz", 0.0)},
+          {"incident_peak_m_s", r.incident_peak},
+          {"residual_peak_m_s", r.residual_peak},
+          {"reflection", r.reflection},
+          {"metrics",
+           {metric("absorbing_reflection", r.reflection, "1"),
+            metric("absorbing_efficiency", 1.0 - r.reflection, "1")}}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Extract arrival times and wave speed (mode \"speed\"), or the input, reflected "
-               "and transmitted waves across a joint (mode \"joint\"), from wave traces.",
+               "and transmitted waves across a joint (mode \"joint\"), or a boundary's reflection "
+               "(mode \"reflection\"), from wave traces.",
                "extract-waves"};
   std::string params, traces, reference, out;
   app.add_option("--params", params, "analysis parameters (JSON, with \"mode\")")->required();
   app.add_option("--traces", traces, "trace file (BPMTRACE)")->required();
   app.add_option("--reference", reference,
-                 "joint mode: traces of the same model and load without the joint (BPMTRACE)");
+                 "joint mode: traces of the same model and load without the joint; reflection "
+                 "mode: of the taller reference column (BPMTRACE)");
   app.add_option("--out", out, "result to write (JSON)")->required();
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
@@ -79,8 +101,12 @@ int main(int argc, char** argv) {
       const auto ref = bpm::load_traces(reference);
       const auto w = bpm::extract_joint_waves(t, ref, bpm::JointWaveParams::from_json(j));
       bpm::write_json_atomically(out, bpm::to_json(w));
+    } else if (mode == "reflection") {
+      if (reference.empty()) throw bpm::InputError("mode \"reflection\" needs --reference");
+      bpm::write_json_atomically(out, reflection(t, bpm::load_traces(reference), j));
     } else {
-      throw bpm::InputError("parameter 'mode' = \"" + mode + "\" is not one of speed, joint");
+      throw bpm::InputError("parameter 'mode' = \"" + mode +
+                            "\" is not one of speed, joint, reflection");
     }
   });
 }

@@ -25,6 +25,31 @@ std::vector<double> section_average(const Traces& t, std::size_t section,
   return avg;
 }
 
+BoundaryReflection boundary_reflection(const Traces& run, const Traces& reference,
+                                       std::size_t section, const std::string& component) {
+  if (section >= section_count(run) || section >= section_count(reference))
+    throw InputError("section " + std::to_string(section) + " is not in both trace files");
+  if (run.dt != reference.dt || run.t0 != reference.t0)
+    throw InputError("the run and the reference are not sampled alike (dt " +
+                     std::to_string(run.dt) + " s against " + std::to_string(reference.dt) + " s)");
+  auto probe_height = [&](const Traces& t) {  // where the probes are, else where asked
+    return t.meta.at("sections").at(section).value("probe_height_m", section_height(t, section));
+  };
+  if (std::abs(probe_height(run) - probe_height(reference)) > 1e-9)
+    throw InputError("section " + std::to_string(section) +
+                     " is not at the same height in the run and the reference");
+  const auto v = section_average(run, section, component);
+  const auto w = section_average(reference, section, component);
+  BoundaryReflection r;
+  for (std::size_t n = 0; n < std::min(v.size(), w.size()); ++n) {
+    r.incident_peak = std::max(r.incident_peak, std::abs(w[n]));
+    r.residual_peak = std::max(r.residual_peak, std::abs(v[n] - w[n]));
+  }
+  if (r.incident_peak == 0.0) throw InputError("the reference record carries no wave");
+  r.reflection = r.residual_peak / r.incident_peak;
+  return r;
+}
+
 // Vertex of the parabola through (-1, a), (0, b), (1, c): offset and value.
 static std::pair<double, double> parabola_vertex(double a, double b, double c) {
   const double den = a - 2.0 * b + c;

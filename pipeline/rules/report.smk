@@ -44,6 +44,7 @@ rule report:
         script=os.path.join(REPO, "pipeline/report.py"),
         db=f"{RESULTS}/results.sqlite",
         figures=report_figures(),
+        verification=verification_outputs(),  # its table, read from the summary
     output:
         report=f"{RESULTS}/report.md",
         config=f"{RESULTS}/config.resolved.json",

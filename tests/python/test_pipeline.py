@@ -27,7 +27,9 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
     con = sqlite3.connect(results / "results.sqlite")
     stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
     # the joint chain (joint.smk) has its own joint_* stages, checked by the real-build test
-    stages = {k: v for k, v in stages.items() if not k.startswith("joint_")}
+    # and so has the verification (verification.smk)
+    stages = {k: v for k, v in stages.items()
+              if not k.startswith(("joint_", "verif"))}
     # plus one "resolution" summary per packing (resolution.smk)
     assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
                       "resolution": n_cases}
@@ -47,8 +49,10 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
 
 
 def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
-    # the stand-ins cover the lattice slice only: no compress, so no joint stages
-    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False}})
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages, and no
+    # verification (extract-waves modes joint and reflection, fit-ddt)
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False},
+                                    "verification": {"enabled": False}})
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, stub)
     check_study(tmp_path)
 
@@ -71,8 +75,10 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
 
 def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, write_yaml):
     (stub_bin / "packing").write_text("#!/bin/sh\necho 'error: params field kind' >&2\nexit 2\n")
-    # the stand-ins cover the lattice slice only: no compress, so no joint stages
-    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False}})
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages, and no
+    # verification (extract-waves modes joint and reflection, fit-ddt)
+    stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False},
+                                    "verification": {"enabled": False}})
     result = run_snakemake(tmp_path, "--cores", "1", "--configfile", QUICK, stub, check=False)
     assert result.returncode != 0
     logs = list((tmp_path / "results" / "quick" / "packing").glob("*/log"))
@@ -94,5 +100,10 @@ def test_quick_pipeline_with_real_executables(tmp_path):
     joint = yaml.safe_load(QUICK.read_text())["joint"]
     fits = con.execute("SELECT COUNT(*) FROM runs WHERE stage = 'joint_ddt'").fetchone()[0]
     assert fits == len(joint["stresses_Pa"])
+    # the verification stage: absorbing top and the DDT on linear interfaces pass
+    summary = json.loads((tmp_path / "results" / "quick" / "verification" / "summary" /
+                          "summary.json").read_text())
+    assert summary["checks"] and all(summary["checks"].values()), summary["checks"]
+    assert len(summary["interfaces"]) == 3
     again = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
     assert NOTHING_TO_DO in again.stdout + again.stderr

@@ -18,6 +18,7 @@ def sweep(tmp_path, user, *snakemake_args):
 
 def small(stub_bin, values):
     return {"name": "sw", "bin_dir": str(stub_bin), "joint": {"enabled": False},
+            "verification": {"enabled": False},
             "packings": {"bpm": {"enabled": False}},
             "specimen": {"width_m": 0.03, "height_m": 0.2},
             "waves": {"frequencies_Hz": [20000], "sections_m": [0.004, 0.06, 0.10, 0.14, 0.15]},

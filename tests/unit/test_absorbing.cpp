@@ -29,6 +29,8 @@
 #include <vector>
 
 #include "bpm/boundary.hpp"
+#include "bpm/io.hpp"
+#include "bpm/signal.hpp"
 #include "bpm/stepper.hpp"
 #include "bpm/wave.hpp"
 #include "physics_helpers.hpp"
@@ -161,3 +163,30 @@ TEST(AbsorbingBoundary, PWaveAtNormalIncidenceReflectsUnder1Percent) { check_abs
 TEST(AbsorbingBoundary, SWaveAtNormalIncidenceReflectsUnder1Percent) { check_absorption(Wave::S); }
 
 }  // namespace
+
+// The library's measure (extract-waves mode reflection, the pipeline's
+// verification stage) on records whose answer is known: a reference pulse
+// and a run that adds an echo of 0.7 % of it.
+TEST(AbsorbingBoundary, ReflectionMeasureFindsAKnownEcho) {
+  auto record = [](double echo) {
+    Traces t;
+    t.dt = 1e-6;
+    t.meta = {{"sections", {{{"height_m", 0.15}, {"ball_ids", {1, 2}}}}}};
+    t.names = {"s0p0_vy", "s0p1_vy"};
+    t.data.assign(2, std::vector<double>(400));
+    const Ricker pulse{kFrequency, kAmplitude, kShiftPeriods / kFrequency};
+    for (std::size_t n = 0; n < 400; ++n) {
+      const double s = t.t0 + t.dt * static_cast<double>(n);
+      t.data[0][n] = t.data[1][n] = pulse(s) + echo * pulse(s - 200e-6);
+    }
+    return t;
+  };
+  const auto ref = record(0.0), run = record(0.007);
+  const auto r = boundary_reflection(run, ref, 0, "vy");
+  EXPECT_NEAR(r.incident_peak, kAmplitude, 1e-3 * kAmplitude);  // the Ricker's peak is its amplitude
+  EXPECT_NEAR(r.reflection, 0.007, 1e-3 * 0.007);
+  auto shifted = ref;
+  shifted.dt = 2e-6;
+  EXPECT_THROW(boundary_reflection(run, shifted, 0, "vy"), InputError);
+  EXPECT_THROW(boundary_reflection(run, ref, 1, "vy"), InputError);
+}

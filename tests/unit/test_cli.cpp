@@ -250,6 +250,18 @@ TEST_F(CliBadInput, PackingBadKindAndType) {
   packing_with(j, {"'friction'", "\"0.5\"", "not a number"});
 }
 
+TEST_F(CliBadInput, PackingBadLinearInterface) {
+  auto j = packing_params();
+  j["kind"] = "rectangular";
+  j["linear_interface"] = {{"K_Pa_per_m", -1e12}, {"height_m", 0.025}};
+  packing_with(j, {"'K_Pa_per_m'", "-1e+12", "(0, 1e+18]"});
+  j["linear_interface"] = {{"K_Pa_per_m", 1e12}, {"height_m", 5.0}};  // above the specimen
+  packing_with(j, {"'height_m'", "= 5"});
+  j["linear_interface"] = {{"K_Pa_per_m", 1e12}, {"height_m", 0.025}};
+  j["kind"] = "hexagonal";
+  packing_with(j, {"linear interface needs a rectangular lattice", "hexagonal"});
+}
+
 TEST_F(CliBadInput, PackingUnreadableParameterFile) {
   input("p.json", std::string("{\"kind\": \"hexagonal\",\n \"width_m\": 0.02,\n oops }\n"));
   expect_bad_input("packing", "--params p.json --out out.state --report report.json",
@@ -371,7 +383,16 @@ TEST_F(CliBadInput, ExtractMissingAndUnknownKeys) {
   j.erase("mode");
   extract_with(j, {"missing parameter", "'mode'"});
   j["mode"] = "fast";
-  extract_with(j, {"'mode'", "fast", "speed, joint"});
+  extract_with(j, {"'mode'", "fast", "speed, joint, reflection"});
+}
+
+TEST_F(CliBadInput, ExtractReflectionNeedsAComparableReference) {
+  extract_with({{"mode", "reflection"}, {"section", 0}}, {"mode \"reflection\" needs --reference"});
+  input("x.json", json{{"mode", "reflection"}, {"section", 9}});
+  input("in.trace", good_trace());
+  expect_bad_input("extract-waves",
+                   "--params x.json --traces in.trace --reference in.trace --out result.json",
+                   {"'section'", "= 9"});
 }
 
 TEST_F(CliBadInput, ExtractGivenAStateFileOrATruncatedTrace) {

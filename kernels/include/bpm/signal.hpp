@@ -25,6 +25,21 @@ Peak find_peak(const std::vector<double>& v, double t0, double dt);
 // by a parabola; computed with zero-padded FFTs.
 double xcorr_lag(const std::vector<double>& a, const std::vector<double>& b, double dt);
 
+// Reflection of a boundary at normal incidence, from a run and a reference
+// run of a model so much taller that its own boundary's echo arrives after
+// the record ends (same lattice below, same probes, same pulse):
+//   reflection = max_n |v(n) - v_ref(n)| / max_n |v_ref(n)|
+// of the section average of `component` at `section` (Resende et al. 2010,
+// Sect. 2.9: efficiency 1 - reflection above 99 %). Throws when the records
+// do not share their sampling or the section's height.
+struct BoundaryReflection {
+  double reflection = 0.0;     // 1
+  double incident_peak = 0.0;  // max |v_ref|, unit of the traces (m/s)
+  double residual_peak = 0.0;  // max |v - v_ref|
+};
+BoundaryReflection boundary_reflection(const Traces& run, const Traces& reference,
+                                       std::size_t section, const std::string& component);
+
 // Tapered-cosine (Tukey) window; `taper` is the tapered fraction of the
 // length, half at each end (taper = 0.05 in Resende et al. 2010, Sect. 4).
 std::vector<double> tukey_window(std::size_t n, double taper);
