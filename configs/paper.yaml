@@ -85,9 +85,11 @@ joint:
   # Taller than the paper's 0.6 m so the reflected wave's echo off the held bottom strip
   # arrives after the reflected window at 135 mm below the joint (joint.smk header).
   height_m: 0.8
-  # band 0: only the balls of touching or bonded cross pairs go (the thinnest cut)
-  cut: {height_fraction: 0.5, band_half_width_m: 0.0, wall_gap_m: 1.33e-3, d_ki: 0.01,
-        d_kf: 1.0, d_radius: 0.1, friction: 0.5}
+  # band 0 and deletion fewest: only a smallest set of the balls of touching or bonded cross
+  # pairs goes (the thinnest cut: 54 balls, where deleting the nearer ball of each pair takes 62
+  # and leaves faces that meet at a quarter as many points)
+  cut: {height_fraction: 0.5, band_half_width_m: 0.0, wall_gap_m: 1.33e-3, deletion: fewest,
+        d_ki: 0.01, d_kf: 1.0, d_radius: 0.1, friction: 0.5}
   # The wave stresses' states are relaxed ten times tighter: it shortens their quiet transition
   # from 30,000 to 20,000 steps (measured at 120 MPa) for 5,600 static steps each.
   compression: {stress_min_Pa: 5.0e+5, stress_max_Pa: 1.2e+8, n_increments: 12,

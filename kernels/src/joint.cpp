@@ -8,8 +8,8 @@
 namespace bpm {
 
 JointParams JointParams::from_json(const json& j, const Model& rock) {
-  reject_unknown_keys(j, {"height_fraction", "band_half_width_m", "wall_gap_m", "d_ki", "d_kf",
-                          "d_radius", "friction"},
+  reject_unknown_keys(j, {"height_fraction", "band_half_width_m", "wall_gap_m", "deletion", "d_ki",
+                          "d_kf", "d_radius", "friction"},
                       "joint");
   const auto* rock_law = std::get_if<LinearBondedLaw>(&rock.laws.at(0));
   if (!rock_law) throw InputError("the rock (law 0) must be a linear_bonded law");
@@ -18,6 +18,12 @@ JointParams JointParams::from_json(const json& j, const Model& rock) {
   p.height_fraction = require_number(j, "height_fraction", 0.05, 0.95);
   p.band_half_width = require_number(j, "band_half_width_m", 0.0, 0.5 * b.height());
   p.wall_gap = require_positive(j, "wall_gap_m", 0.5 * b.height());
+  if (j.contains("deletion")) {
+    const std::string d = require_string(j, "deletion");
+    if (d != "nearer" && d != "fewest")
+      throw InputError("parameter 'deletion' = \"" + d + "\" is not one of nearer, fewest");
+    p.deletion = d == "fewest" ? JointParams::Deletion::kFewest : JointParams::Deletion::kNearer;
+  }
   p.law = {rock_law->p.kn,
            rock_law->p.ks,
            require_positive(j, "d_ki", 1.0),
@@ -40,6 +46,40 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> crossing_pairs(const Model&
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c.bonded[k] && crosses(c.i[k], c.j[k])) out.emplace_back(c.i[k], c.j[k]);
   return out;
+}
+
+// The balls to delete so that no pair joins the halves (JointParams::Deletion).
+std::vector<char> balls_to_keep(const Model& m, double y_cut, JointParams::Deletion how) {
+  const auto& p = m.particles;
+  std::vector<char> keep(p.size(), 1);
+  auto pairs = crossing_pairs(m, y_cut);
+  for (auto& [i, j] : pairs)
+    if (i > j) std::swap(i, j);
+  std::sort(pairs.begin(), pairs.end());  // a bonded pair in contact is listed twice
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  if (how == JointParams::Deletion::kNearer) {
+    for (const auto& [i, j] : pairs)
+      keep[std::abs(p.y[i] - y_cut) <= std::abs(p.y[j] - y_cut) ? i : j] = 0;
+    return keep;
+  }
+  std::vector<int> degree(p.size(), 0);
+  for (const auto& [i, j] : pairs) ++degree[i], ++degree[j];
+  for (;;) {
+    std::uint32_t best = 0;
+    int best_degree = 0;
+    for (const auto& [i, j] : pairs)
+      for (const auto k : {i, j}) {
+        if (!keep[i] || !keep[j]) break;  // the pair is already cut
+        const bool more = degree[k] > best_degree;
+        const bool tie_smaller = degree[k] == best_degree && (p.radius[k] < p.radius[best] ||
+                                 (p.radius[k] == p.radius[best] && k < best));
+        if (more || tie_smaller) best = k, best_degree = degree[k];
+      }
+    if (best_degree == 0) return keep;
+    keep[best] = 0;
+    for (const auto& [i, j] : pairs)  // the pairs it joined no longer count for the others
+      if (i == best || j == best) --degree[i == best ? j : i];
+  }
 }
 
 struct Profile {
@@ -93,13 +133,8 @@ json cut_joint(Model& m, const JointParams& jp) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (std::abs(p.y[i] - y_cut) < jp.band_half_width) keep[i] = 0;
   remove_particles(m, keep);
-  // 2. until the halves are apart: of each joining pair, the ball nearer the line goes
-  for (auto pairs = crossing_pairs(m, y_cut); !pairs.empty(); pairs = crossing_pairs(m, y_cut)) {
-    keep.assign(p.size(), 1);
-    for (const auto& [i, j] : pairs)
-      keep[std::abs(p.y[i] - y_cut) <= std::abs(p.y[j] - y_cut) ? i : j] = 0;
-    remove_particles(m, keep);
-  }
+  // 2. until the halves are apart (one round for kFewest, which cuts every pair)
+  while (!crossing_pairs(m, y_cut).empty()) remove_particles(m, balls_to_keep(m, y_cut, jp.deletion));
   // 3. halves and walls
   const GroupMask lower = m.groups.add("lower"), upper = m.groups.add("upper");
   const GroupMask lower_wall = m.groups.add("joint_lower"), upper_wall = m.groups.add("joint_upper");

@@ -420,6 +420,7 @@ properties:
           height_fraction: 0.5
           band_half_width_m: 0.0
           wall_gap_m: 0.00133
+          deletion: fewest
           d_ki: 0.01
           d_kf: 1.0
           d_radius: 0.1
@@ -447,6 +448,13 @@ properties:
             minimum: 1.0e-09
             maximum: 1.0
             default: 0.00133
+          deletion:
+            description: 'Which ball of each pair still joining the halves goes: nearer (the one nearer
+              the line, in rounds) or fewest (a greedy smallest cover, the ball in most pairs first;
+              fewer deletions, better-mated faces). JointParams::Deletion.'
+            type: string
+            enum: [nearer, fewest]
+            default: fewest
           d_ki:
             description: Initial joint stiffness as a fraction of the rock's (Fig. 8).
             unit: '1'

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bpm/boundary.hpp"
+#include "bpm/genesis.hpp"
 #include "bpm/joint.hpp"
 #include "bpm/lattice.hpp"
 #include "bpm/neighbours.hpp"
@@ -23,7 +24,42 @@ bpm::json joint_params() {
           {"d_ki", 0.01}, {"d_kf", 1.0}, {"d_radius", 0.1}, {"friction", 0.5}};
 }
 
+bool halves_apart(const bpm::Model& m, double y) {
+  const auto& p = m.particles;
+  for (const auto& [i, j] : bpm::find_pairs(p, 0.0))
+    if ((p.y[i] < y) != (p.y[j] < y)) return false;
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)  // the list also holds open pairs
+    if (m.contacts.bonded[k] && (p.y[m.contacts.i[k]] < y) != (p.y[m.contacts.j[k]] < y))
+      return false;
+  return true;
+}
+
 }  // namespace
+
+// Both deletion rules part the halves of an unorganised packing; the greedy
+// cover needs fewer balls (in the paper's specimen 54 against 62).
+TEST(Joint, FewestDeletionPartsTheHalvesWithFewerBalls) {
+  const bpm::json g = {{"kind", "bpm"}, {"width_m", 0.04}, {"height_m", 0.02},
+                       {"radius_min_m", 0.5e-3}, {"radius_max_m", 0.83e-3}, {"porosity", 0.143},
+                       {"rho_ball_kg_m3", 3150.0}, {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10},
+                       {"friction", 0.5}, {"bond_normal_strength_N", 1e30},
+                       {"bond_shear_strength_N", 1e30}, {"isotropic_stress_Pa", 1e5},
+                       {"bond_gap_m", 1e-9}, {"floater_contacts", 3}, {"strip_depth_m", 1e-3},
+                       {"equilibrium_ratio", 1e-4}, {"seed", 11}};
+  const auto rock = bpm::build_bpm(bpm::GenesisParams::from_json(g));
+  std::size_t deleted[2];
+  for (const char* how : {"nearer", "fewest"}) {
+    auto m = rock;
+    auto j = joint_params();
+    j["band_half_width_m"] = 0.0;
+    j["deletion"] = how;
+    const auto report = bpm::cut_joint(m, bpm::JointParams::from_json(j, m));
+    EXPECT_TRUE(halves_apart(m, report["joint_y_m"])) << how;
+    deleted[std::string(how) == "fewest"] = report["balls_deleted"].get<std::size_t>();
+  }
+  EXPECT_LT(deleted[1], deleted[0]);
+  EXPECT_GT(deleted[1], 0u);
+}
 
 TEST(Joint, NoContactOrBondJoinsTheHalves) {
   auto m = small_lattice();
@@ -73,6 +109,9 @@ TEST(Joint, BadParametersAreRefused) {
   EXPECT_TRUE(refused("d_kf", 1.01));
   EXPECT_TRUE(refused("d_radius", -0.1));
   EXPECT_TRUE(refused("band_half_width_m", 1.0));  // wider than the 30 mm specimen
+  auto j = joint_params();
+  j["deletion"] = "random";
+  EXPECT_THROW(bpm::JointParams::from_json(j, m), bpm::InputError);
 }
 
 // Fig. 7: with too soft a contact, opposite balls pass through each other and

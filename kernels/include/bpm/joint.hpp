@@ -11,6 +11,16 @@ struct JointParams {
   double height_fraction;   // 1, joint position as a fraction of the specimen height
   double band_half_width;   // m, balls with centres closer than this to the joint line go first
   double wall_gap;          // m, a ball is a wall ball when its surface is within this of the other half
+  // Which ball of the pairs that still join the halves (touching or bonded
+  // across the line) goes:
+  //   kNearer: of each pair, the ball nearer the line, in rounds until none
+  //            is left;
+  //   kFewest: a greedy smallest cover of the pairs, the ball in the most
+  //            pairs first (the smaller ball on ties). It deletes fewer balls
+  //            and leaves faces that meet at more points: in the paper's
+  //            specimen 54 balls against 62, and 8 pairs within 100 um of
+  //            touching against 2.
+  enum class Deletion { kNearer, kFewest } deletion = Deletion::kNearer;
   JointBilinearLaw::Params law;
   // kn_N_per_m / ks_N_per_m of the law are the rock's (law 0 of the model).
   static JointParams from_json(const json& j, const Model& rock);
