@@ -76,9 +76,9 @@ resolution:
 
 # Waves across the compressed joint (issue 6, Sect. 3-4; pipeline/rules/joint.smk).
 joint:
-  # On: Figs. 6, 9, 10a and 16-21 at paper size (about 19 min of the main job on 2 cores).
-  # The cut leaves unmated faces touching at 2-8 points, so the static stiffness rises 5.4x
-  # (not 10x) and several issue-6 checks fail; the report lists each (README, Status).
+  # On: Figs. 6, 9, 10a and 16-21 at paper size (about 13 min of the main job on 2 cores).
+  # The faces meet at 4 points at 0.5 MPa and 15 at 120 MPa; the report lists every check
+  # (README, Status).
   enabled: true
   case: bpm
   width_m: 0.09
@@ -99,7 +99,8 @@ joint:
   frequency_Hz: 15000
   amplitude_m_s: 8.8e-3
   shift_periods: 1.5
-  duration_height_factor: 1.3
+  # the record ends 0.95 transits after the pulse: 28 us after the transmitted window closes
+  duration_height_factor: 0.95
   input_height_m: 0.006
   reflected_offset_m: 0.135
   top_offset_m: 0.006

@@ -241,32 +241,47 @@ def joint_compress_params(config):
     return {"mode": "joint", "joint": dict(j["cut"]), "compression": c}
 
 
-def joint_inject_params(config, label, c_p, c_s):
+def joint_inject_static(config, label):
+    """The config's share of a joint wave run's parameters (a Snakemake `params:`, so that a
+    change to any of them re-runs the run); joint_inject_params adds what the inputs give."""
     j = config["joint"]
-    stress = next(s for s in j["stresses_Pa"] if stress_label(s) == label)
-    f = j["frequency_Hz"]
-    duration = 2 * j["shift_periods"] / f + j["duration_height_factor"] * j["height_m"] / c_p
     return {
-        "mode": "joint", "stress_Pa": stress, "frequency_Hz": f,
-        "amplitude_m_s": j["amplitude_m_s"], "shift_periods": j["shift_periods"],
-        "dt_s": config["waves"]["dt_s"], "duration_s": duration,
+        "mode": "joint", "stress_Pa": next(s for s in j["stresses_Pa"] if stress_label(s) == label),
+        "frequency_Hz": j["frequency_Hz"], "amplitude_m_s": j["amplitude_m_s"],
+        "shift_periods": j["shift_periods"], "dt_s": config["waves"]["dt_s"],
         "input_height_m": j["input_height_m"], "reflected_offset_m": j["reflected_offset_m"],
         "top_offset_m": j["top_offset_m"],
         "probes_per_section": config["waves"]["probes_per_section"],
-        "absorb_cp_m_s": c_p, "absorb_cs_m_s": c_s, "record_every": j["record_every"],
-        "snapshot_half_band_m": j["snapshot_half_band_m"],
+        "record_every": j["record_every"], "snapshot_half_band_m": j["snapshot_half_band_m"],
         "transition": dict(j["transition"]),
+        # for the duration, with the measured c_p
+        "duration_height_factor": j["duration_height_factor"], "height_m": j["height_m"],
     }
 
 
-def joint_extract_params(config, joint_height_m, c_p):
+def joint_inject_params(static, c_p, c_s):
+    """dynamic-inject mode joint parameters: the static part plus the BPM's measured speeds,
+    which set the absorbing top and the duration (the pulse passes the top section once)."""
+    p = {k: v for k, v in static.items() if k not in ("duration_height_factor", "height_m")}
+    f = static["frequency_Hz"]
+    p["duration_s"] = (2 * static["shift_periods"] / f
+                       + static["duration_height_factor"] * static["height_m"] / c_p)
+    p["absorb_cp_m_s"], p["absorb_cs_m_s"] = c_p, c_s
+    return p
+
+
+def joint_extract_static(config):
+    """The config's share of the joint extraction parameters (a Snakemake `params:`)."""
     j = config["joint"]
     f = j["frequency_Hz"]
     return {"mode": "joint", "input_section": 0, "reflected_section": 1, "transmitted_section": 2,
-            "joint_height_m": joint_height_m, "c_p_m_s": c_p,
             "window_pre_s": j["window_pre_periods"] / f,
             "window_length_s": j["window_length_periods"] / f,
             "taper": j["taper"], "pad_factor": j["pad_factor"], "f_max_Hz": j["f_max_Hz"]}
+
+
+def joint_extract_params(static, joint_height_m, c_p):
+    return dict(static, joint_height_m=joint_height_m, c_p_m_s=c_p)
 
 
 def _metric(ddt, name):

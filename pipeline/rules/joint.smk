@@ -136,6 +136,10 @@ rule joint_inject:
         run=f"{JOINT_DIR}/inject/{{jstress}}/run.json",
     log:
         f"{JOINT_DIR}/inject/{{jstress}}/log",
+    params:
+        # declared, so that a change re-runs the job; the speeds come from an input
+        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],  # used when the BPM is not run
     # both cores for one run: 1.9x on two threads, where two one-thread runs side by side
     # contend for memory bandwidth (49 ns per ball-step each, against 35 ns alone)
     threads: 2
@@ -144,7 +148,7 @@ rule joint_inject:
         runtime=30,
     run:
         c_p, c_s, source = joint_speeds(list(input.speeds))
-        p = study_params.joint_inject_params(config, wildcards.jstress, c_p, c_s)
+        p = study_params.joint_inject_params(params.static, c_p, c_s)
         stage_runner.run_stage(
             stage="joint_inject", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
             params=p, params_path=output.params, run_path=output.run, log_path=log[0],
@@ -167,6 +171,8 @@ rule joint_extract:
         run=f"{JOINT_DIR}/waves/{{jstress}}/run.json",
     log:
         f"{JOINT_DIR}/waves/{{jstress}}/log",
+    params:
+        static=lambda w: study_params.joint_extract_static(config),
     threads: 1
     resources:
         mem_mb=1000,
@@ -176,7 +182,8 @@ rule joint_extract:
             summary = json.load(h)
         with open(input.inject_params) as h:
             ip = json.load(h)
-        p = study_params.joint_extract_params(config, summary["joint_height_m"], ip["absorb_cp_m_s"])
+        p = study_params.joint_extract_params(params.static, summary["joint_height_m"],
+                                              ip["absorb_cp_m_s"])
         stage_runner.run_stage(
             stage="joint_waves", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
             params=p, params_path=output.params, run_path=output.run, log_path=log[0],
@@ -197,6 +204,8 @@ rule joint_fit:
         run=f"{JOINT_DIR}/ddt/{{jstress}}/run.json",
     log:
         f"{JOINT_DIR}/ddt/{{jstress}}/log",
+    params:
+        band_fraction=JOINT["band_fraction"],
     threads: 1
     resources:
         mem_mb=1000,
@@ -207,7 +216,7 @@ rule joint_fit:
         with open(input.inject_params) as h:
             ip = json.load(h)
         p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
-             "band_fraction": JOINT["band_fraction"]}
+             "band_fraction": params.band_fraction}
         stage_runner.run_stage(
             stage="joint_ddt", case=f"{JOINT_CASE}/{wildcards.jstress}", executable=input.exe,
             params=p, params_path=output.params, run_path=output.run, log_path=log[0],

@@ -99,12 +99,14 @@ rule verify_absorbing:
         run=f"{VERIFY_DIR}/absorbing/run.json",
     log:
         f"{VERIFY_DIR}/absorbing/log",
+    params:
+        resolved=lambda w: verification_params.reflection_params(),
     resources:
         mem_mb=500,
         runtime=5,
     run:
         _verify_stage("verify_absorbing", "absorb", input.exe,
-                      verification_params.reflection_params(), output, log, threads,
+                      params.resolved, output, log, threads,
                       ["--traces", input.short, "--reference", input.tall,
                        "--out", output.result], output.result)
 
@@ -120,12 +122,14 @@ rule verify_extract:
         run=f"{VERIFY_DIR}/extract/{{vk}}/run.json",
     log:
         f"{VERIFY_DIR}/extract/{{vk}}/log",
+    params:
+        resolved=lambda w: verification_params.extract_params(config),
     resources:
         mem_mb=500,
         runtime=5,
     run:
         _verify_stage("verify_extract", wildcards.vk, input.exe,
-                      verification_params.extract_params(config), output, log, threads,
+                      params.resolved, output, log, threads,
                       ["--traces", input.traces, "--reference", input.reference,
                        "--out", output.waves], output.waves)
 
@@ -140,12 +144,14 @@ rule verify_fit:
         run=f"{VERIFY_DIR}/ddt/{{vk}}/run.json",
     log:
         f"{VERIFY_DIR}/ddt/{{vk}}/log",
+    params:
+        resolved=lambda w: verification_params.fit_params(config),
     resources:
         mem_mb=500,
         runtime=5,
     run:
         _verify_stage("verify_fit", wildcards.vk, input.exe,
-                      verification_params.fit_params(config), output, log, threads,
+                      params.resolved, output, log, threads,
                       ["--waves", input.waves, "--out", output.ddt], output.ddt)
 
 

@@ -107,3 +107,20 @@ def test_quick_pipeline_with_real_executables(tmp_path):
     assert len(summary["interfaces"]) == 3
     again = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
     assert NOTHING_TO_DO in again.stdout + again.stderr
+
+    # A joint parameter re-runs only the joint stages from the one it feeds on, and what
+    # reads the database: nothing of the packings, the resolution study or the verification.
+    after_db = {"all", "database", "report", "figure_wave_speed_vs_frequency", "figure_joint",
+                "figure_joint_static"}
+    n = len(joint["stresses_Pa"])
+    chain = ["joint_compress", "joint_inject", "joint_extract", "joint_fit"]
+    for change, first in (({"cut": {"d_ki": 0.02}}, "joint_compress"),
+                          ({"duration_height_factor": 1.0}, "joint_inject"),
+                          ({"band_fraction": 0.2}, "joint_fit")):
+        user = tmp_path / "change.yaml"
+        user.write_text(yaml.safe_dump({"joint": change}))
+        plan = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK,
+                                          user).stdout)
+        expected = {rule: 1 if rule == "joint_compress" else n for rule in chain[chain.index(first):]}
+        expected["joint_summary"] = 1
+        assert {k: v for k, v in plan.items() if k not in after_db} == expected, (change, plan)
