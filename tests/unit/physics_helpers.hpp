@@ -1,5 +1,5 @@
 // Small helpers shared by the physics unit tests (collision, energy,
-// absorbing boundary, wave speed, timestep).
+// absorbing boundary, wave speed, timestep) and the BPM tests (genesis, uniaxial, joint).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bpm/genesis.hpp"
 #include "bpm/lattice.hpp"
 #include "bpm/model.hpp"
 
@@ -38,6 +39,22 @@ inline Model lattice(const std::string& kind, double width, double height, doubl
   const LatticeParams lp{kind, width, height, radius, kn, ks, rho_ball, 0.5,
                          kUnbreakable, kUnbreakable, 0.5 * radius};
   return build_lattice(lp);
+}
+
+// Genesis parameters of a small BPM of the paper's microproperties (Table 1:
+// radii 0.50-0.83 mm, kn = 62 GN/m = 2.5 ks, unbreakable bonds) in a
+// width x height vessel (m).
+inline json small_bpm_params(double width, double height, int seed) {
+  return {{"kind", "bpm"}, {"width_m", width}, {"height_m", height}, {"radius_min_m", 0.5e-3},
+          {"radius_max_m", 0.83e-3}, {"porosity", 0.143}, {"rho_ball_kg_m3", 3150.0},
+          {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10}, {"friction", 0.5},
+          {"bond_normal_strength_N", kUnbreakable}, {"bond_shear_strength_N", kUnbreakable},
+          {"isotropic_stress_Pa", 1e5}, {"bond_gap_m", 1e-9}, {"floater_contacts", 3},
+          {"strip_depth_m", 1e-3}, {"equilibrium_ratio", 1e-4}, {"seed", seed}};
+}
+
+inline Model small_bpm(double width, double height, int seed) {
+  return build_bpm(GenesisParams::from_json(small_bpm_params(width, height, seed)));
 }
 
 // Adds a group `name` holding the balls for which pred(i) is true.

@@ -8,17 +8,11 @@
 
 #include "bpm/genesis.hpp"
 #include "bpm/io.hpp"
+#include "physics_helpers.hpp"
 
 namespace {
 
-bpm::json small_params() {
-  return {{"kind", "bpm"}, {"width_m", 0.012}, {"height_m", 0.02}, {"radius_min_m", 0.5e-3},
-          {"radius_max_m", 0.83e-3}, {"porosity", 0.143}, {"rho_ball_kg_m3", 3150.0},
-          {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10}, {"friction", 0.5},
-          {"bond_normal_strength_N", 1e30}, {"bond_shear_strength_N", 1e30},
-          {"isotropic_stress_Pa", 1e5}, {"bond_gap_m", 1e-9}, {"floater_contacts", 3},
-          {"strip_depth_m", 1e-3}, {"equilibrium_ratio", 1e-4}, {"seed", 7}};
-}
+bpm::json small_params() { return bpm::test::small_bpm_params(0.012, 0.02, 7); }
 
 std::string error_of(const bpm::json& j) {
   try {

@@ -8,19 +8,11 @@
 #include "bpm/genesis.hpp"
 #include "bpm/joint.hpp"
 #include "bpm/joint_compress.hpp"
+#include "physics_helpers.hpp"
 
 namespace {
 
-bpm::Model small_rock() {
-  const bpm::json j = {{"kind", "bpm"}, {"width_m", 0.04}, {"height_m", 0.02},
-                       {"radius_min_m", 0.5e-3}, {"radius_max_m", 0.83e-3}, {"porosity", 0.143},
-                       {"rho_ball_kg_m3", 3150.0}, {"kn_N_per_m", 6.2e10}, {"ks_N_per_m", 2.48e10},
-                       {"friction", 0.5}, {"bond_normal_strength_N", 1e30},
-                       {"bond_shear_strength_N", 1e30}, {"isotropic_stress_Pa", 1e5},
-                       {"bond_gap_m", 1e-9}, {"floater_contacts", 3}, {"strip_depth_m", 1e-3},
-                       {"equilibrium_ratio", 1e-4}, {"seed", 11}};
-  return bpm::build_bpm(bpm::GenesisParams::from_json(j));
-}
+bpm::Model small_rock() { return bpm::test::small_bpm(0.04, 0.02, 11); }
 
 bpm::json test_params() {
   return {{"mode", "joint"},
