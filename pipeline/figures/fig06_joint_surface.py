@@ -4,21 +4,14 @@
 From compress mode joint's result.json: the lower and upper wall profiles (the top of the
 lower face's balls and the bottom of the upper face's, along x) and the aperture between them.
 """
-import argparse
-import json
+from joint_compress_data import parse  # sets the Agg backend first
 
-import matplotlib
-
-matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--compress", required=True, help="compress mode joint result.json")
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    joint = json.load(open(a.compress))["joint"]
+    result, out = parse(__doc__)
+    joint = result["joint"]
     prof = joint["profile"]
     x = [v * 1e3 for v in prof["x_m"]]
     y0 = joint["joint_y_m"]
@@ -31,7 +24,7 @@ def main():
                  f"{joint['aperture_mean_m'] * 1e3:.2f} mm")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=150)
+    fig.savefig(out, dpi=150)
 
 
 if __name__ == "__main__":

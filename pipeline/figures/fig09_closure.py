@@ -5,21 +5,14 @@ From compress mode joint's result.json: closure (the joint's share of the top-st
 displacement, bpm/joint_compress.hpp), the static tangent stiffness d sigma / d closure, and
 the number of joint contacts in compression (all, and past the hardening overlap).
 """
-import argparse
-import json
+from joint_compress_data import parse  # sets the Agg backend first
 
-import matplotlib
-
-matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--compress", required=True, help="compress mode joint result.json")
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    pts = json.load(open(a.compress))["points"]
+    result, out = parse(__doc__)
+    pts = result["points"]
     s = [p["stress_Pa"] / 1e6 for p in pts]
     fig, (left, mid, right) = plt.subplots(1, 3, figsize=(12, 3.8))
     left.plot([p["closure_m"] * 1e3 for p in pts], s, "o-")
@@ -36,7 +29,7 @@ def main():
     right.set_ylabel("joint contacts")
     right.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=150)
+    fig.savefig(out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -5,21 +5,13 @@ From compress mode joint's result.json: the joint's wall profiles and, per saved
 wall balls in a joint contact in compression (circles) and those past the hardening overlap
 (filled), one row per stress.
 """
-import argparse
-import json
+from joint_compress_data import parse  # sets the Agg backend first
 
-import matplotlib
-
-matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--compress", required=True, help="compress mode joint result.json")
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    result = json.load(open(a.compress))
+    result, out = parse(__doc__)
     joint, maps = result["joint"], result["contact_maps"]
     prof, y0 = joint["profile"], joint["joint_y_m"]
     x = [v * 1e3 for v in prof["x_m"]]
@@ -38,7 +30,7 @@ def main():
     axes[-1, 0].set_xlabel("x (mm)")
     axes[0, 0].set_title("joint contacts: open circles in compression, filled past d_radius r_min")
     fig.tight_layout()
-    fig.savefig(a.out, dpi=150)
+    fig.savefig(out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -272,6 +272,7 @@ rule figure_joint:
 rule figure_joint_static:
     input:
         script=os.path.join(REPO, "pipeline/figures/{sfig}.py"),
+        helper=os.path.join(REPO, "pipeline/figures/joint_compress_data.py"),
         compress=f"{JOINT_DIR}/compress/result.json",
     output:
         f"{RESULTS}/figures/{{sfig}}.png",
