@@ -48,7 +48,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> crossing_pairs(const Model&
   return out;
 }
 
-// The balls to delete so that no pair joins the halves (JointParams::Deletion).
+// The balls to keep, so that no pair joins the halves (JointParams::Deletion);
+// all of them once none does.
 std::vector<char> balls_to_keep(const Model& m, double y_cut, JointParams::Deletion how) {
   const auto& p = m.particles;
   std::vector<char> keep(p.size(), 1);
@@ -134,7 +135,10 @@ json cut_joint(Model& m, const JointParams& jp) {
     if (std::abs(p.y[i] - y_cut) < jp.band_half_width) keep[i] = 0;
   remove_particles(m, keep);
   // 2. until the halves are apart (one round for kFewest, which cuts every pair)
-  while (!crossing_pairs(m, y_cut).empty()) remove_particles(m, balls_to_keep(m, y_cut, jp.deletion));
+  for (keep = balls_to_keep(m, y_cut, jp.deletion);
+       std::find(keep.begin(), keep.end(), 0) != keep.end();
+       keep = balls_to_keep(m, y_cut, jp.deletion))
+    remove_particles(m, keep);
   // 3. halves and walls
   const GroupMask lower = m.groups.add("lower"), upper = m.groups.add("upper");
   const GroupMask lower_wall = m.groups.add("joint_lower"), upper_wall = m.groups.add("joint_upper");
