@@ -15,8 +15,8 @@
 #include "bpm/stepper.hpp"
 #include "bpm/wave.hpp"
 
-static bpm::Model paper_hex_lattice() {
-  const bpm::LatticeParams lp{"hexagonal", 0.09, 0.6, 0.665e-3, 6.2e10, 2.48e10, 2977.0,
+static bpm::Model paper_hex_lattice(double height = 0.6) {
+  const bpm::LatticeParams lp{"hexagonal", 0.09, height, 0.665e-3, 6.2e10, 2.48e10, 2977.0,
                               0.5, 1e30, 1e30, 1e-3};
   return bpm::build_lattice(lp);
 }
@@ -36,6 +36,10 @@ static void step_wave_test(benchmark::State& state, bpm::Model model) {
 }
 static void BM_StepHexLattice(benchmark::State& state) { step_wave_test(state, paper_hex_lattice()); }
 BENCHMARK(BM_StepHexLattice)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+// The same lattice 60 mm high (~3,500 disks), whose state fits in L2: the
+// difference to the full lattice is the cost of moving bytes from L3.
+static void BM_StepHexLatticeShort(benchmark::State& state) { step_wave_test(state, paper_hex_lattice(0.06)); }
+BENCHMARK(BM_StepHexLatticeShort)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 int main(int argc, char** argv) {
   if (const char* path = std::getenv("BPM_BENCH_STATE")) {

@@ -16,10 +16,29 @@ void reorder(Contacts& c, const std::vector<std::size_t>& order) {
   c = std::move(sorted);
 }
 
+// Where the eight balls idx[0..8) of one side land in an 8-aligned window.
+ScatterWindow scatter_window(const std::uint32_t* idx) {
+  ScatterWindow w;
+  const std::uint32_t lo = *std::min_element(idx, idx + kGroup);
+  w.base = lo - lo % 8;
+  std::fill(std::begin(w.lane), std::end(w.lane), kGroup);
+  std::uint16_t mask = 0;
+  for (std::uint32_t l = 0; l < kGroup; ++l) {
+    const std::uint32_t slot = idx[l] - w.base;
+    if (slot >= kWindow || w.lane[slot] != kGroup) return w;  // too spread, or a shared ball
+    w.lane[slot] = static_cast<std::uint8_t>(l);
+    mask |= static_cast<std::uint16_t>(1u << slot);
+  }
+  w.mask = mask;
+  return w;
+}
+
 WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
+  WindowGroup g;
+  g.i_out = scatter_window(c.i.data() + k0);
+  g.j_out = scatter_window(c.j.data() + k0);
   auto [i_lo, i_hi] = std::minmax_element(c.i.begin() + k0, c.i.begin() + k0 + kGroup);
   auto [j_lo, j_hi] = std::minmax_element(c.j.begin() + k0, c.j.begin() + k0 + kGroup);
-  WindowGroup g;
   const bool fits = *i_hi - *i_lo < kWindow && *j_hi - *j_lo < kWindow &&
                     *i_lo + kWindow <= n && *j_lo + kWindow <= n;
   if (!fits) return g;
@@ -37,8 +56,11 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
   BandLayout L;
   const std::uint32_t chunks = std::clamp<std::uint32_t>(n / kChunkParticles, 1, 64);
   L.chunk_begin.resize(chunks + 1);
-  for (std::uint32_t k = 0; k <= chunks; ++k)
-    L.chunk_begin[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * k / chunks);
+  // Chunks start at multiples of 8, so no 8-ball half of a scatter window
+  // holds balls of two chunks (two threads).
+  for (std::uint32_t k = 0; k < chunks; ++k)
+    L.chunk_begin[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * k / chunks) / 8 * 8;
+  L.chunk_begin[chunks] = n;
   std::vector<std::uint32_t> chunk_of(n), band_of(n);
   std::uint32_t bands = 0;
   for (std::uint32_t ch = 0; ch < chunks; ++ch) {
@@ -68,28 +90,13 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
     const int far = c.j[k] - c.i[k] > kNearOffset;
     slot[k] = 16 * far + std::min(rank[far]++, 15u);
   }
-  // 2. interior contacts by (band, slot, i); remember where each one went
+  // 2. interior contacts by (band, slot, i)
   std::vector<std::size_t> order(interior);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const auto ba = band_of[c.i[a]], bb = band_of[c.i[b]];
     return ba != bb ? ba < bb : slot[a] < slot[b];
   });
-  std::vector<std::uint32_t> new_pos(interior);
-  for (std::uint32_t k = 0; k < interior; ++k) new_pos[order[k]] = k;
-  // accumulation lists, in (i, j) order, which is the current order
-  L.acc_begin.assign(n + 1, 0);
-  for (std::uint32_t k = 0; k < interior; ++k) ++L.acc_begin[c.i[k] + 1];
-  std::partial_sum(L.acc_begin.begin(), L.acc_begin.end(), L.acc_begin.begin());
-  L.acc_pos = new_pos;  // entry k is contact k of the (i, j) order
-  L.rev_begin.assign(n + 1, 0);
-  for (std::uint32_t k = 0; k < interior; ++k) ++L.rev_begin[c.j[k] + 1];
-  std::partial_sum(L.rev_begin.begin(), L.rev_begin.end(), L.rev_begin.begin());
-  L.rev_pos.resize(interior);
-  {
-    auto fill = L.rev_begin;
-    for (std::uint32_t k = 0; k < interior; ++k) L.rev_pos[fill[c.j[k]]++] = new_pos[k];
-  }
   for (std::uint32_t k = interior; k < nc; ++k) order.push_back(k);
   reorder(c, order);
   // 3. bands, groups, seams
@@ -101,9 +108,6 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
     const std::uint32_t k0 = L.band_begin[b], nk = L.band_begin[b + 1] - k0;
     for (std::uint32_t g = 0; g + kGroup <= nk; g += kGroup) L.groups.push_back(window_group(c, k0 + g, n));
   }
-  for (std::uint32_t ch = 0; ch < chunks; ++ch)
-    L.max_chunk_contacts = std::max(L.max_chunk_contacts, L.band_begin[L.chunk_first_band[ch + 1]] -
-                                                              L.band_begin[L.chunk_first_band[ch]]);
   L.seam_entries.assign(chunks, {});
   for (std::uint32_t k = interior; k < nc; ++k) {
     const auto s = static_cast<std::uint32_t>(L.seams.size());

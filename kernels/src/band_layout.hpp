@@ -8,9 +8,9 @@
 // first far contact (the next row up), and so on. Consecutive contacts of
 // one slot then read consecutive balls, on both sides, which lets the
 // kernel load them as windows (contact_staging.hpp) instead of gathers.
-// A ball's force is summed from its contacts as j (rev_pos, in i order),
-// then as i (acc_pos, in j order), so the order of computation does not
-// change any result.
+// Each block of contact forces is added to the balls' accumulators right
+// after it is computed (contact_scatter.hpp), in this contact order, which
+// depends on N and the contacts only, never on the thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -34,13 +34,8 @@ struct BandLayout {
   std::vector<std::uint32_t> band_begin;        // contacts, per band (+ end)
   std::vector<std::uint32_t> band_first_group;  // per band, into groups
   std::vector<WindowGroup> groups;              // the full groups of 8 of each band
-  std::vector<std::uint32_t> acc_begin;         // per ball (+ end), into acc_pos
-  std::vector<std::uint32_t> acc_pos;           // a ball's contacts as i, in j order
-  std::vector<std::uint32_t> rev_begin;         // per ball (+ end), into rev_pos
-  std::vector<std::uint32_t> rev_pos;           // a ball's contacts as j, in i order
   std::vector<std::uint32_t> seams;             // contact indices of the seams
   std::vector<std::vector<SeamEntry>> seam_entries;  // per chunk, by ball
-  std::uint32_t max_chunk_contacts = 0;  // most interior contacts in one chunk
 };
 
 // Reorders the contacts as described above and returns the bookkeeping.

@@ -24,9 +24,20 @@ inline constexpr std::uint32_t kWindow = 16;     // balls one window spans
 inline constexpr std::uint32_t kNoWindow = ~0u;  // group base: not windowed
 
 // Eight consecutive contacts whose i (and j) lie in [base, base + 16).
+// Loading reads ball base + d[lane]. Adding the forces back uses, per side,
+// a window of 16 balls starting at a multiple of 8 (contact_scatter.hpp):
+// slot w gets lane[w] (kGroup: no contact there) and mask marks the slots
+// with a contact; the mask is 0 when the side does not fit such a window or
+// two contacts share a ball on it, and the scalar path adds that side.
+struct ScatterWindow {
+  std::uint32_t base = 0;  // a multiple of 8
+  std::uint16_t mask = 0;
+  std::uint8_t lane[kWindow] = {};
+};
 struct WindowGroup {
   std::uint32_t i_base = kNoWindow, j_base = kNoWindow;
   std::uint8_t di[kGroup] = {}, dj[kGroup] = {};  // offsets from the bases
+  ScatterWindow i_out, j_out;
 };
 
 // Ball states of up to kBlock contacts, one contiguous array per quantity.

@@ -9,13 +9,14 @@
 //
 // Layout (band_layout.hpp): contacts are stored band by band and, inside a
 // band, by slot, so the kernel reads ball states as windows, not gathers
-// (contact_staging.hpp). Each contact force is written once to a per-chunk
-// buffer (L2-sized); each ball then sums its contacts as j and as i from it
-// through index lists, and the band is advanced in one vector loop.
+// (contact_staging.hpp), and adds each block of forces back to per-ball
+// accumulators through the same windows (contact_scatter.hpp). The band is
+// then advanced in one vector loop, which clears its accumulators.
 //
-// Determinism: each contact force is computed once, and each ball sums its
-// contacts as j (in i order), as i (in j order), then its seams. The chunk count
-// depends on N only, so results do not depend on the number of threads.
+// Determinism: each contact force is computed once and added in a fixed
+// order: a chunk's seams (by ball), then its contacts in storage order. The
+// chunk count depends on N only, so results do not depend on the number of
+// threads.
 #include "bpm/stepper.hpp"
 
 #include <algorithm>
@@ -27,6 +28,7 @@
 #include "bpm/neighbours.hpp"
 #include "band_layout.hpp"
 #include "contact_kernel.hpp"
+#include "contact_scatter.hpp"
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -88,8 +90,13 @@ void Stepper::layout() {
     for (auto k = L.band_begin[b]; k < L.band_begin[b + 1] && linear; ++k) linear = c.law[k] == 0;
     band_linear_[b] = linear;
   }
-  band_total_.assign(chunks, std::vector<double>(3 * detail::kBand));
-  chunk_force_.assign(chunks, std::vector<double>(4 * static_cast<std::size_t>(L.max_chunk_contacts) + 4));
+  // Accumulators: cache-line aligned, padded for the last window, cleared
+  // as each ball moves.
+  const std::size_t stride = (p.size() + detail::kWindow + 7) / 8 * 8;
+  acc_storage_.assign(3 * stride + 8, 0.0);
+  double* base = acc_storage_.data();
+  while (reinterpret_cast<std::uintptr_t>(base) % 64 != 0) ++base;
+  acc_ = {base, base + stride, base + 2 * stride};
   chunk_contact_force_.assign(chunks, 0.0);
   chunk_contact_count_.assign(chunks, 0);
   held_.clear();
@@ -122,76 +129,89 @@ void Stepper::update_neighbours() {
   }
 }
 
-// Where a band's contact forces go: one array per component.
-struct BandForces {
-  double *fx, *fy, *mi, *mj;
-};
-
-// The linear law over contacts [k0, k0 + nk) of a band, staged in blocks
-// so that the arithmetic vectorizes with contiguous loads.
-static void linear_band_forces(const detail::ContactKernel& kernel,
-                               const detail::BallArrays& balls, const LinearBondedLaw& law,
-                               const std::uint32_t* ci, const detail::WindowGroup* groups,
-                               std::uint32_t k0, std::uint32_t nk, BandForces out) {
+// The contacts [k0, k0 + nk) of one band, in blocks: their forces, added to
+// the accumulators as each block is done. Linear bands stage the ball states
+// so that the arithmetic vectorizes with contiguous loads; other bands call
+// the law table per contact. Returns the sum of |contact force| (N) when asked.
+static double band_forces(const detail::ContactKernel& kernel, const detail::BallArrays& balls,
+                          const LinearBondedLaw* linear, const std::uint32_t* ci,
+                          const detail::WindowGroup* groups, std::uint32_t k0, std::uint32_t nk,
+                          detail::Accumulators acc, bool measure) {
   using namespace detail;
   alignas(64) StagedBlock st;
+  alignas(64) BlockForces f;
+  double force_sum = 0.0;
   for (std::uint32_t kb = 0; kb < nk; kb += kBlock) {
-    const std::uint32_t nb = std::min(kBlock, nk - kb);
-    for (std::uint32_t g = 0; g < nb; g += kGroup) {
-      const std::uint32_t k = k0 + kb + g, count = std::min(kGroup, nb - g);
-      const WindowGroup* w = count == kGroup ? groups + (kb + g) / kGroup : nullptr;
-      if (w && w->i_base != kNoWindow) {
-        stage_window(balls, w->i_base, w->di, st.a, g);
-        stage_window(balls, w->j_base, w->dj, st.b, g);
-      } else {
-        stage_indexed(balls, ci + k, count, st.a, g);
-        stage_indexed(balls, kernel.cj + k, count, st.b, g);
+    const std::uint32_t nb = std::min(kBlock, nk - kb), k = k0 + kb;
+    if (linear) {
+      for (std::uint32_t g = 0; g < nb; g += kGroup) {
+        const std::uint32_t count = std::min(kGroup, nb - g);
+        const WindowGroup* w = count == kGroup ? groups + (kb + g) / kGroup : nullptr;
+        if (w && w->i_base != kNoWindow) {
+          stage_window(balls, w->i_base, w->di, st.a, g);
+          stage_window(balls, w->j_base, w->dj, st.b, g);
+        } else {
+          stage_indexed(balls, ci + k + g, count, st.a, g);
+          stage_indexed(balls, kernel.cj + k + g, count, st.b, g);
+        }
+      }
+      double* shear = kernel.shear + k;
+      std::uint8_t* bonded = kernel.bonded + k;
+      const double dt = kernel.dt;
+      const long n_block = nb;  // a signed, 64-bit counter lets the loop vectorize
+#pragma omp simd
+      for (long l = 0; l < n_block; ++l) {
+        const auto pf = pair_force(*linear, st.i_side(l), st.j_side(l), dt, shear[l], bonded[l]);
+        f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
+      }
+    } else {
+      for (std::uint32_t l = 0; l < nb; ++l) {
+        const auto pf = kernel(ci[k + l], k + l);
+        f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
       }
     }
-    double* shear = kernel.shear + k0 + kb;
-    std::uint8_t* bonded = kernel.bonded + k0 + kb;
-    const double dt = kernel.dt;
-    const long n_block = nb;  // a signed, 64-bit counter lets the loop vectorize
-#pragma omp simd
-    for (long k = 0; k < n_block; ++k) {
-      const auto f = pair_force(law, st.i_side(k), st.j_side(k), dt, shear[k], bonded[k]);
-      out.fx[kb + k] = f.fx; out.fy[kb + k] = f.fy; out.mi[kb + k] = f.mi; out.mj[kb + k] = f.mj;
-    }
+    // the block's forces into the accumulators, group by group
+    std::uint32_t g = 0;
+    for (; g + kGroup <= nb; g += kGroup)
+      scatter_group(f, g, groups[(kb + g) / kGroup], ci + k, kernel.cj + k, acc);
+    scatter_scalar(f, g, nb - g, ci + k, kernel.cj + k, acc);
+    if (measure)  // sqrt, not hypot: forces are far from overflow, and it vectorizes
+      for (std::uint32_t l = 0; l < nb; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
   }
+  return force_sum;
 }
 
-// Central differences for balls [b, e) with their total forces; boundary
-// balls only keep their forces (apply_boundaries_and_advance moves them).
-static void advance_band(Particles& p, std::uint32_t b, std::uint32_t e, const double* fx_in,
-                         const double* fy_in, const double* m_in, const std::uint8_t* boundary,
-                         bool measure, double alpha, double dt) {
+// Central differences for balls [b, e) with their accumulated forces, which
+// are stored as the balls' resultants and cleared for the next step.
+// Boundary balls keep their state (apply_boundaries_and_advance moves
+// them). Written with selects instead of branches, and with the damping
+// decided outside the loop, so that it compiles to plain vector code.
+template <bool kDamped>
+static void advance_band(Particles& p, std::uint32_t b, std::uint32_t e, detail::Accumulators acc,
+                         const std::uint8_t* boundary, double alpha, double dt) {
   double *x = p.x.data() + b, *y = p.y.data() + b, *theta = p.theta.data() + b;
   double *vx = p.vx.data() + b, *vy = p.vy.data() + b, *omega = p.omega.data() + b;
   double *fx_out = p.fx.data() + b, *fy_out = p.fy.data() + b, *m_out = p.moment.data() + b;
+  double *fx_in = acc.fx + b, *fy_in = acc.fy + b, *m_in = acc.m + b;
   const double *inv_m = p.inv_mass.data() + b, *inv_i = p.inv_inertia.data() + b;
   const std::uint8_t* held = boundary + b;
   const long n = e - b;
 #pragma omp simd
   for (long q = 0; q < n; ++q) {
     double fx = fx_in[q], fy = fy_in[q], mz = m_in[q];
-    if (measure || held[q]) {
-      fx_out[q] = fx;
-      fy_out[q] = fy;
-      m_out[q] = mz;
+    fx_in[q] = 0.0; fy_in[q] = 0.0; m_in[q] = 0.0;
+    fx_out[q] = fx; fy_out[q] = fy; m_out[q] = mz;
+    if constexpr (kDamped) {  // PFC local damping: opposes the motion, scales with |F|
+      fx -= alpha * std::abs(fx) * std::copysign(1.0, vx[q]);
+      fy -= alpha * std::abs(fy) * std::copysign(1.0, vy[q]);
+      mz -= alpha * std::abs(mz) * std::copysign(1.0, omega[q]);
     }
-    if (!held[q]) {
-      if (alpha > 0.0) {  // PFC local damping: opposes the motion, scales with |F|
-        fx -= alpha * std::abs(fx) * std::copysign(1.0, vx[q]);
-        fy -= alpha * std::abs(fy) * std::copysign(1.0, vy[q]);
-        mz -= alpha * std::abs(mz) * std::copysign(1.0, omega[q]);
-      }
-      vx[q] += fx * inv_m[q] * dt;
-      vy[q] += fy * inv_m[q] * dt;
-      omega[q] += mz * inv_i[q] * dt;
-      x[q] += vx[q] * dt;
-      y[q] += vy[q] * dt;
-      theta[q] += omega[q] * dt;
-    }
+    // a held ball takes zero steps here: dt_q = 0
+    const double dt_q = held[q] ? 0.0 : dt;
+    const double ux = vx[q] + fx * inv_m[q] * dt_q, uy = vy[q] + fy * inv_m[q] * dt_q;
+    const double w = omega[q] + mz * inv_i[q] * dt_q;
+    vx[q] = ux; vy[q] = uy; omega[q] = w;
+    x[q] += ux * dt_q; y[q] += uy * dt_q; theta[q] += w * dt_q;
   }
 }
 
@@ -205,14 +225,12 @@ void Stepper::compute_forces_and_advance_interior() {
                                      c.bonded.data(),  m_.laws.data(), s_.dt};
   const detail::BallArrays balls{{p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
                                   p.omega.data(), p.radius.data()}};
+  const detail::Accumulators acc = acc_;
+  const auto* linear_law = std::get_if<LinearBondedLaw>(&m_.laws[0]);
   const double dt = s_.dt, alpha = s_.local_damping;
   const bool measure = measure_;
   const std::uint8_t* boundary = b_.is_boundary.data();
   const std::uint32_t* ci = c.i.data();
-  const std::uint32_t* acc_begin = L.acc_begin.data();
-  const std::uint32_t* acc_pos = L.acc_pos.data();
-  const std::uint32_t* rev_begin = L.rev_begin.data();
-  const std::uint32_t* rev_pos = L.rev_pos.data();
   const auto n_seams = static_cast<long>(L.seams.size());
   const auto n_chunks = static_cast<long>(L.chunk_begin.size()) - 1;
   double* seam_force = seam_force_.data();
@@ -233,13 +251,13 @@ void Stepper::compute_forces_and_advance_interior() {
     // implicit barrier: every seam force is known before any ball moves
 #pragma omp for schedule(static)
     for (long ch = 0; ch < n_chunks; ++ch) {
-      // the forces of the chunk's contacts: fx, fy, mi, mj blocks
-      const std::uint32_t kc = L.band_begin[L.chunk_first_band[ch]];
-      double* cf = chunk_force_[ch].data();
-      const std::size_t stride = L.max_chunk_contacts;
-      double *cfx = cf, *cfy = cf + stride, *cmi = cf + 2 * stride, *cmj = cf + 3 * stride;
-      const auto& seam_list = L.seam_entries[ch];
-      std::size_t cursor = 0;
+      // the chunk's seams first, by ball, then its contacts band by band
+      for (const auto& se : L.seam_entries[ch]) {
+        const double* sf = seam_force + 4 * se.seam;
+        acc.fx[se.particle] += se.sign * sf[0];
+        acc.fy[se.particle] += se.sign * sf[1];
+        acc.m[se.particle] += se.sign > 0.0 ? sf[2] : sf[3];
+      }
       double force_sum = 0.0;
       std::uint32_t force_count = 0;
       const std::uint32_t end = L.chunk_begin[ch + 1];
@@ -247,51 +265,15 @@ void Stepper::compute_forces_and_advance_interior() {
       for (std::uint32_t b = L.chunk_begin[ch]; b < end; b += detail::kBand, ++band) {
         const std::uint32_t e = std::min(end, b + detail::kBand);
         const std::uint32_t k0 = L.band_begin[band], nk = L.band_begin[band + 1] - k0;
-        // forces: every contact with i in the band, into the chunk buffer
-        const std::uint32_t kb = k0 - kc;  // the band's first contact in the chunk buffer
-        const BandForces bf{cfx + kb, cfy + kb, cmi + kb, cmj + kb};
-        if (band_linear_[band]) {
-          linear_band_forces(kernel, balls, std::get<LinearBondedLaw>(m_.laws[0]), ci,
-                             L.groups.data() + L.band_first_group[band], k0, nk,
-                             bf);
-        } else {
-          for (std::uint32_t k = 0; k < nk; ++k) {
-            const auto f = kernel(ci[k0 + k], k0 + k);
-            bf.fx[k] = f.fx; bf.fy[k] = f.fy; bf.mi[k] = f.mi; bf.mj[k] = f.mj;
-          }
-        }
-        // Sum them per ball: its contacts as j, then as i, then its seams.
-        // Every contact as j has i < ball, so it is already computed.
-        double* band_f = band_total_[ch].data();
-        double *tfx = band_f, *tfy = band_f + detail::kBand, *tm = band_f + 2 * detail::kBand;
-        for (std::uint32_t q = b; q < e; ++q) {
-          double fx = 0.0, fy = 0.0, mz = 0.0;  // as j: -(fx, fy), +mj
-          for (std::uint32_t a = rev_begin[q]; a < rev_begin[q + 1]; ++a) {
-            const std::uint32_t k = rev_pos[a] - kc;
-            fx -= cfx[k]; fy -= cfy[k]; mz += cmj[k];
-          }
-          double sx = 0.0, sy = 0.0, sm = 0.0;  // as i: +(fx, fy), +mi
-          for (std::uint32_t a = acc_begin[q]; a < acc_begin[q + 1]; ++a) {
-            const std::uint32_t k = acc_pos[a] - kc;
-            sx += cfx[k]; sy += cfy[k]; sm += cmi[k];
-          }
-          fx += sx; fy += sy; mz += sm;
-          for (; cursor < seam_list.size() && seam_list[cursor].particle == q; ++cursor) {
-            const auto& se = seam_list[cursor];
-            const double* sf = seam_force + 4 * se.seam;
-            fx += se.sign * sf[0];
-            fy += se.sign * sf[1];
-            mz += se.sign > 0.0 ? sf[2] : sf[3];
-          }
-          tfx[q - b] = fx; tfy[q - b] = fy; tm[q - b] = mz;
-        }
-        if (measure) {
-          // sqrt, not hypot: forces are far from overflow, and it vectorizes
-          for (std::uint32_t k = 0; k < nk; ++k)
-            force_sum += std::sqrt(bf.fx[k] * bf.fx[k] + bf.fy[k] * bf.fy[k]);
-          force_count += nk;
-        }
-        advance_band(p, b, e, tfx, tfy, tm, boundary, measure, alpha, dt);
+        // Every contact of a ball in [b, e) has i <= ball, so after this
+        // band's contacts the band's forces are complete.
+        force_sum += band_forces(kernel, balls, band_linear_[band] ? linear_law : nullptr, ci,
+                                 L.groups.data() + L.band_first_group[band], k0, nk, acc, measure);
+        force_count += nk;
+        if (alpha > 0.0)
+          advance_band<true>(p, b, e, acc, boundary, alpha, dt);
+        else
+          advance_band<false>(p, b, e, acc, boundary, alpha, dt);
       }
       chunk_contact_force_[ch] = force_sum;
       chunk_contact_count_[ch] = force_count;

@@ -20,7 +20,12 @@
 
 namespace bpm {
 
-namespace detail { struct BandLayout; }
+namespace detail {
+struct BandLayout;
+struct Accumulators {  // per-ball force sums: fx, fy (N) and moment (N*m)
+  double *fx, *fy, *m;
+};
+}  // namespace detail
 
 struct StepSettings {
   double dt;                        // s
@@ -51,8 +56,8 @@ class Stepper {
   // Mean |unbalanced force| over mean |contact force| of the last step:
   // the static equilibrium measure (PFC's "mean force ratio").
   double mean_force_ratio() const;
-  // Static runs ask for it before stepping: stores every ball's unbalanced
-  // force and sums contact forces, which dynamic runs skip to save bytes.
+  // Static runs ask for it before stepping: sums the contact forces, which
+  // dynamic runs skip (every ball's unbalanced force is always stored).
   void measure_forces(bool on) { measure_ = on; }
   void set_damping(double alpha) { s_.local_damping = alpha; }
   void set_dt(double dt) { s_.dt = dt; }
@@ -79,11 +84,12 @@ class Stepper {
   // How contacts are ordered, grouped and summed (src/band_layout.hpp).
   std::unique_ptr<detail::BandLayout> layout_;
   std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
-  // Per chunk, the forces of its contacts (fx, fy, mi, mj blocks), and per
-  // band whether all its contacts use law 0, a linear law.
-  std::vector<std::vector<double>> chunk_force_;
+  // Per band, whether all its contacts use law 0, a linear law.
   std::vector<std::uint8_t> band_linear_;
-  std::vector<std::vector<double>> band_total_;  // per chunk: a band's total fx, fy, m
+  // Per ball, the forces summed so far this step (N, N, N*m); zero between
+  // steps. acc_ points into acc_storage_ (band_layout.hpp, contact_scatter.hpp).
+  std::vector<double> acc_storage_;
+  detail::Accumulators acc_{};
   // statistics of the last step, for static runs (sums per chunk)
   bool measure_ = false;
   mutable std::vector<std::uint8_t> held_;  // balls with a held x or y (built on first use)
