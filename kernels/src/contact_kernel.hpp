@@ -7,37 +7,53 @@
 
 namespace bpm::detail {
 
-// Force on i (fx, fy; j gets the opposite) and torques on i and j.
-struct PairForce {
-  double fx, fy, mi, mj;
+// Force on i (fx, fy; j gets the opposite) and torques on i and j, for one
+// contact (T = double) or eight (T = Lanes).
+template <class T>
+struct PairForceT {
+  T fx, fy, mi, mj;
 };
+using PairForce = PairForceT<double>;
 
-// What the kernel reads of one ball.
-struct BallState {
-  double x, y, vx, vy, omega, radius;
+// What the kernel reads of one ball (or of eight).
+template <class T>
+struct BallStateT {
+  T x, y, vx, vy, omega, radius;
 };
+using BallState = BallStateT<double>;
 
 // One contact between balls a (= i) and b (= j), given their states: the
-// geometry of the contact, then the law, then the forces in the global frame.
-template <class Law>
-[[gnu::always_inline]] inline PairForce pair_force(const Law& law, const BallState& a,
-                                                   const BallState& b, double dt,
-                                                   double& shear, std::uint8_t& bonded) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double d = std::sqrt(dx * dx + dy * dy);
-  const double inv_d = 1.0 / d;
-  const double nx = dx * inv_d, ny = dy * inv_d;
-  const double u = a.radius + b.radius - d;
-  const double li = a.radius - 0.5 * u, lj = b.radius - 0.5 * u;  // centre to contact point
+// geometry of the contact, then the law, then the forces in the global
+// frame. The history (shear, bonded) is updated in place.
+template <class Law, class T, class M>
+[[gnu::always_inline]] inline PairForceT<T> pair_force(const Law& law, const BallStateT<T>& a,
+                                                       const BallStateT<T>& b, double dt,
+                                                       T& shear, M& bonded) {
+  const T dx = b.x - a.x, dy = b.y - a.y;
+  const T d = lane_sqrt(dx * dx + dy * dy);
+  const T inv_d = 1.0 / d;
+  const T nx = dx * inv_d, ny = dy * inv_d;
+  const T u = a.radius + b.radius - d;
+  const T li = a.radius - 0.5 * u, lj = b.radius - 0.5 * u;  // centre to contact point
   // relative velocity of j w.r.t. i at the contact point, along t = (-ny, nx)
-  const double vt =
-      -(b.vx - a.vx) * ny + (b.vy - a.vy) * nx - b.omega * lj - a.omega * li;
-  const ContactGeometry g{u, a.radius < b.radius ? a.radius : b.radius, vt, dt};
-  const ContactResponse r = law.force(g, ContactHistory{shear, bonded != 0});
+  const T vt = -(b.vx - a.vx) * ny + (b.vy - a.vy) * nx - b.omega * lj - a.omega * li;
+  const ContactGeometryT<T> g{u, a.radius < b.radius ? a.radius : b.radius, vt, dt};
+  const auto r = law.force(g, ContactHistoryT<T, M>{shear, bonded});
   shear = r.next.shear_force;
   bonded = r.next.bonded;
-  const double fs = r.next.shear_force, fn = r.normal_force;
+  const T fs = r.next.shear_force, fn = r.normal_force;
   return {-fn * nx - fs * ny, -fn * ny + fs * nx, li * fs, lj * fs};
+}
+
+// One stored contact: the bond flag is a byte in the contact list.
+template <class Law>
+[[gnu::always_inline]] inline PairForce pair_force(const Law& law, const BallState& a,
+                                                   const BallState& b, double dt, double& shear,
+                                                   std::uint8_t& bonded) {
+  bool bond = bonded != 0;
+  const PairForce f = pair_force(law, a, b, dt, shear, bond);
+  bonded = bond;
+  return f;
 }
 
 // Everything the kernel reads, as raw pointers for the inner loop.

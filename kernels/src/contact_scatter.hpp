@@ -14,6 +14,7 @@
 // (sign * f is exact), and neither depends on the thread count.
 #pragma once
 #include <cstdint>
+#include <cstring>
 
 #include "bpm/stepper.hpp"
 #include "contact_staging.hpp"
@@ -24,9 +25,9 @@
 
 namespace bpm::detail {
 
-// The forces of up to kBlock contacts, one array per component.
+// The forces of up to kGroup contacts, one array per component.
 struct BlockForces {
-  alignas(64) double fx[kBlock], fy[kBlock], mi[kBlock], mj[kBlock];
+  alignas(64) double fx[kGroup], fy[kGroup], mi[kGroup], mj[kGroup];
 };
 
 // One side of contacts [at, at + count) of a block, contact by contact:

@@ -27,6 +27,7 @@
 
 #include "bpm/neighbours.hpp"
 #include "band_layout.hpp"
+#include "contact_group.hpp"
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"
 
@@ -129,54 +130,35 @@ void Stepper::update_neighbours() {
   }
 }
 
-// The contacts [k0, k0 + nk) of one band, in blocks: their forces, added to
-// the accumulators as each block is done. Linear bands stage the ball states
-// so that the arithmetic vectorizes with contiguous loads; other bands call
-// the law table per contact. Returns the sum of |contact force| (N) when asked.
+// The contacts [k0, k0 + nk) of one band, group by group: their forces,
+// added to the accumulators as each group is done. Windowed groups of a
+// linear band are computed eight at a time in registers (contact_group.hpp);
+// the others contact by contact through the law table. Returns the sum of
+// |contact force| (N) when measure is set.
 static double band_forces(const detail::ContactKernel& kernel, const detail::BallArrays& balls,
                           const LinearBondedLaw* linear, const std::uint32_t* ci,
                           const detail::WindowGroup* groups, std::uint32_t k0, std::uint32_t nk,
                           detail::Accumulators acc, bool measure) {
   using namespace detail;
-  alignas(64) StagedBlock st;
   alignas(64) BlockForces f;
   double force_sum = 0.0;
-  for (std::uint32_t kb = 0; kb < nk; kb += kBlock) {
-    const std::uint32_t nb = std::min(kBlock, nk - kb), k = k0 + kb;
-    if (linear) {
-      for (std::uint32_t g = 0; g < nb; g += kGroup) {
-        const std::uint32_t count = std::min(kGroup, nb - g);
-        const WindowGroup* w = count == kGroup ? groups + (kb + g) / kGroup : nullptr;
-        if (w && w->i_base != kNoWindow) {
-          stage_window(balls, w->i_base, w->di, st.a, g);
-          stage_window(balls, w->j_base, w->dj, st.b, g);
-        } else {
-          stage_indexed(balls, ci + k + g, count, st.a, g);
-          stage_indexed(balls, kernel.cj + k + g, count, st.b, g);
-        }
-      }
-      double* shear = kernel.shear + k;
-      std::uint8_t* bonded = kernel.bonded + k;
-      const double dt = kernel.dt;
-      const long n_block = nb;  // a signed, 64-bit counter lets the loop vectorize
-#pragma omp simd
-      for (long l = 0; l < n_block; ++l) {
-        const auto pf = pair_force(*linear, st.i_side(l), st.j_side(l), dt, shear[l], bonded[l]);
-        f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
-      }
-    } else {
-      for (std::uint32_t l = 0; l < nb; ++l) {
-        const auto pf = kernel(ci[k + l], k + l);
-        f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
-      }
+  for (std::uint32_t g = 0; g < nk; g += kGroup) {
+    const std::uint32_t count = std::min(kGroup, nk - g), k = k0 + g;
+    const WindowGroup* w = count == kGroup ? groups + g / kGroup : nullptr;
+    if (linear && w && w->i_base != kNoWindow) {
+      force_sum += linear_group(*linear, kernel, balls, *w, ci, k, acc, measure);
+      continue;
     }
-    // the block's forces into the accumulators, group by group
-    std::uint32_t g = 0;
-    for (; g + kGroup <= nb; g += kGroup)
-      scatter_group(f, g, groups[(kb + g) / kGroup], ci + k, kernel.cj + k, acc);
-    scatter_scalar(f, g, nb - g, ci + k, kernel.cj + k, acc);
-    if (measure)  // sqrt, not hypot: forces are far from overflow, and it vectorizes
-      for (std::uint32_t l = 0; l < nb; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
+    for (std::uint32_t l = 0; l < count; ++l) {
+      const auto pf = kernel(ci[k + l], k + l);
+      f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
+    }
+    if (w)
+      scatter_group(f, 0, *w, ci + k, kernel.cj + k, acc);
+    else
+      scatter_scalar(f, 0, count, ci + k, kernel.cj + k, acc);
+    if (measure)  // sqrt, not hypot: forces are far from overflow
+      for (std::uint32_t l = 0; l < count; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
   }
   return force_sum;
 }

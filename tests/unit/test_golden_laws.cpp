@@ -79,6 +79,43 @@ TEST(GoldenLaws, ForcesMatchTheTables) {
   }
 }
 
+// The step loop evaluates the linear law on eight contacts at once
+// (bpm::Lanes). The same template must give, lane by lane, the table's
+// values and exactly the scalar result: both run the same IEEE operations.
+TEST(GoldenLaws, LinearLawOnEightLanesMatchesTheTableAndTheScalarLaw) {
+  const auto table = read(fs::path(BPM_GOLDEN_DIR) / "linear_bonded.json");
+  const auto law = std::get<bpm::LinearBondedLaw>(bpm::make_law("linear_bonded", table.at("params")));
+  const auto& cases = table.at("cases");
+  const double dt = cases.at(0).at("dt_s");
+  for (std::size_t first = 0; first < cases.size(); first += bpm::kLanes) {
+    bpm::ContactGeometryT<bpm::Lanes> g{{}, {}, {}, dt};
+    bpm::ContactHistoryT<bpm::Lanes, bpm::LaneMask> h{};
+    std::size_t index[bpm::kLanes];
+    for (int l = 0; l < bpm::kLanes; ++l) {  // the last group wraps around to the first cases
+      index[l] = (first + l) % cases.size();
+      const auto& c = cases.at(index[l]);
+      ASSERT_EQ(double(c.at("dt_s")), dt) << "the lanes share one dt";
+      g.overlap[l] = c.at("overlap_m");
+      g.r_min[l] = c.at("r_min_m");
+      g.shear_rate[l] = c.at("shear_rate_m_s");
+      h.shear_force[l] = c.at("shear_force_in_N");
+      h.bonded[l] = c.at("bonded_in").get<bool>() ? -1 : 0;
+    }
+    const auto r = law.force(g, h);
+    for (int l = 0; l < bpm::kLanes; ++l) {
+      const auto& c = cases.at(index[l]);
+      SCOPED_TRACE(c.value("what", std::string("?")));
+      const auto one = law.force(bpm::ContactGeometry{g.overlap[l], g.r_min[l], g.shear_rate[l], dt},
+                                 bpm::ContactHistory{h.shear_force[l], h.bonded[l] != 0});
+      EXPECT_TRUE(close(c.at("normal_force_N"), r.normal_force[l])) << "normal force";
+      EXPECT_TRUE(close(c.at("shear_force_N"), r.next.shear_force[l])) << "shear force";
+      EXPECT_EQ(c.at("bonded").get<bool>(), r.next.bonded[l] != 0) << "bond state";
+      EXPECT_EQ(one.normal_force, r.normal_force[l]) << "scalar and lane results differ";
+      EXPECT_EQ(one.next.shear_force, r.next.shear_force[l]) << "scalar and lane results differ";
+    }
+  }
+}
+
 // The tables must cover what the laws are about; this guards against a
 // regenerated table silently losing its interesting cases.
 TEST(GoldenLaws, TablesCoverEveryRegime) {

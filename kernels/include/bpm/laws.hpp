@@ -9,28 +9,37 @@
 #include <string>
 #include <variant>
 
+#include "bpm/lanes.hpp"
 #include "bpm/params.hpp"
 
 namespace bpm {
 
-// What a law sees of one contact in one step.
-struct ContactGeometry {
-  double overlap;      // m, r_i + r_j - distance (negative: a gap)
-  double r_min;        // m, smaller radius of the pair
-  double shear_rate;   // m/s, relative tangential velocity of j w.r.t. i at the contact point
-  double dt;           // s
+// What a law sees of one contact in one step (T = double), or of eight
+// contacts at once (T = Lanes, see lanes.hpp).
+template <class T>
+struct ContactGeometryT {
+  T overlap;      // m, r_i + r_j - distance (negative: a gap)
+  T r_min;        // m, smaller radius of the pair
+  T shear_rate;   // m/s, relative tangential velocity of j w.r.t. i at the contact point
+  double dt;      // s
 };
 
-// The contact's history, carried from step to step.
-struct ContactHistory {
-  double shear_force;  // N
-  bool bonded;
+// The contact's history, carried from step to step; M is bool or LaneMask.
+template <class T, class M>
+struct ContactHistoryT {
+  T shear_force;  // N
+  M bonded;
 };
 
-struct ContactResponse {
-  double normal_force;  // N, positive in compression (pushes i and j apart)
-  ContactHistory next;
+template <class T, class M>
+struct ContactResponseT {
+  T normal_force;  // N, positive in compression (pushes i and j apart)
+  ContactHistoryT<T, M> next;
 };
+
+using ContactGeometry = ContactGeometryT<double>;
+using ContactHistory = ContactHistoryT<double, bool>;
+using ContactResponse = ContactResponseT<double, bool>;
 
 // PFC2D linear contact with an optional contact bond (Itasca PFC2D manual;
 // Potyondy & Cundall 2004, Sect. 2.1; Resende et al. 2010, Sect. 2.1):
@@ -50,19 +59,21 @@ struct LinearBondedLaw {
   };
   Params p;
 
-  // Written without branches so that the step loop vectorizes it.
-  ContactResponse force(const ContactGeometry& g, ContactHistory h) const {
-    const bool touching = g.overlap > 0.0;
-    const double fn = p.kn * g.overlap;
-    const double trial = h.shear_force + p.ks * g.shear_rate * g.dt;
+  // For one contact (T = double, M = bool) or eight (Lanes, LaneMask); no
+  // branches, so that both compile to straight-line code.
+  template <class T, class M>
+  ContactResponseT<T, M> force(const ContactGeometryT<T>& g, ContactHistoryT<T, M> h) const {
+    const M touching = g.overlap > 0.0;
+    const T fn = p.kn * g.overlap;
+    const T trial = h.shear_force + p.ks * g.shear_rate * g.dt;
     // bitwise & and | on purpose: no short-circuit branches
-    const bool broken = (-fn > p.bond_normal_strength) | (std::abs(trial) > p.bond_shear_strength);
-    const bool bonded = h.bonded & !broken;
-    const bool active = bonded | touching;
-    const double limit = p.friction * fn;  // used only when touching, so >= 0
-    const double slid = std::max(-limit, std::min(limit, trial));
-    const double fs = bonded ? trial : slid;
-    return {active ? fn : 0.0, {active ? fs : 0.0, bonded}};
+    const M broken = (-fn > p.bond_normal_strength) | (lane_abs(trial) > p.bond_shear_strength);
+    const M bonded = h.bonded & lane_not(broken);
+    const M active = bonded | touching;
+    const T limit = p.friction * fn;  // used only when touching, so >= 0
+    const T slid = lane_max(-limit, lane_min(limit, trial));
+    const T fs = bonded ? trial : slid;
+    return {active ? fn : T{}, {active ? fs : T{}, bonded}};
   }
   double max_normal_stiffness() const { return p.kn; }
   double max_shear_stiffness() const { return p.ks; }

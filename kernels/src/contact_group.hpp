@@ -1,0 +1,109 @@
+// Eight contacts of the linear law at once, in registers (internal to the
+// library).
+//
+// Why: a group whose balls lie in 16-ball windows on both sides (see
+// contact_staging.hpp) can be loaded straight into vector registers, run
+// through the law's force function instantiated for Lanes (lanes.hpp), and
+// added to the accumulators through its scatter windows (contact_scatter.hpp)
+// without passing through memory in between. The arithmetic is the same
+// function as for one contact; only the number type differs.
+#pragma once
+#include <cstdint>
+#include <cstring>
+
+#include "bpm/laws.hpp"
+#include "contact_kernel.hpp"
+#include "contact_scatter.hpp"
+#include "contact_staging.hpp"
+
+namespace bpm::detail {
+
+// q[base + off[l]] for the eight lanes.
+[[gnu::always_inline]] inline Lanes window_load(const double* q, std::uint32_t base,
+                                                const std::uint8_t* off) {
+#if defined(__AVX512F__)
+  std::uint64_t packed;
+  std::memcpy(&packed, off, sizeof packed);
+  const __m512i rel = _mm512_cvtepu8_epi64(_mm_cvtsi64_si128(static_cast<long long>(packed)));
+  return _mm512_permutex2var_pd(_mm512_loadu_pd(q + base), rel, _mm512_loadu_pd(q + base + 8));
+#else
+  Lanes v;
+  for (int l = 0; l < kLanes; ++l) v[l] = q[base + off[l]];
+  return v;
+#endif
+}
+
+[[gnu::always_inline]] inline BallStateT<Lanes> window_balls(const BallArrays& balls,
+                                                             std::uint32_t base,
+                                                             const std::uint8_t* off) {
+  return {window_load(balls.q[0], base, off), window_load(balls.q[1], base, off),
+          window_load(balls.q[2], base, off), window_load(balls.q[3], base, off),
+          window_load(balls.q[4], base, off), window_load(balls.q[5], base, off)};
+}
+
+// Eight flag bytes (0 or 1) as a lane mask, and back.
+[[gnu::always_inline]] inline LaneMask load_flags(const std::uint8_t* flags) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  std::uint64_t packed;
+  std::memcpy(&packed, flags, sizeof packed);
+  const __m512i wide = _mm512_cvtepu8_epi64(_mm_cvtsi64_si128(static_cast<long long>(packed)));
+  return (LaneMask)_mm512_movm_epi64(_mm512_test_epi64_mask(wide, wide));
+#else
+  LaneMask m;
+  for (int l = 0; l < kLanes; ++l) m[l] = flags[l] ? -1 : 0;
+  return m;
+#endif
+}
+[[gnu::always_inline]] inline void store_flags(std::uint8_t* flags, LaneMask m) {
+#if defined(__AVX512F__)
+  const __m128i bytes = _mm512_cvtepi64_epi8(_mm512_and_si512((__m512i)m, _mm512_set1_epi64(1)));
+  const auto packed = static_cast<std::uint64_t>(_mm_cvtsi128_si64(bytes));
+  std::memcpy(flags, &packed, sizeof packed);
+#else
+  for (int l = 0; l < kLanes; ++l) flags[l] = m[l] != 0;
+#endif
+}
+
+// The windowed group w of contacts [k, k + 8): forces, history, and their
+// sum into the accumulators. Returns the sum of |contact force| (N) when
+// measure is set, summed lane by lane.
+[[gnu::always_inline]] inline double linear_group(const LinearBondedLaw& law,
+                                                  const ContactKernel& kernel,
+                                                  const BallArrays& balls, const WindowGroup& w,
+                                                  const std::uint32_t* ci, std::size_t k,
+                                                  Accumulators acc, bool measure) {
+  const auto a = window_balls(balls, w.i_base, w.di);
+  const auto b = window_balls(balls, w.j_base, w.dj);
+  Lanes shear;
+  std::memcpy(&shear, kernel.shear + k, sizeof shear);
+  LaneMask bonded = load_flags(kernel.bonded + k);
+  const PairForceT<Lanes> f = pair_force(law, a, b, kernel.dt, shear, bonded);
+  std::memcpy(kernel.shear + k, &shear, sizeof shear);
+  store_flags(kernel.bonded + k, bonded);
+#if defined(__AVX512F__)
+  if (w.i_out.mask && w.j_out.mask) {
+    window_add(acc.fx, w.i_out, f.fx);
+    window_add(acc.fy, w.i_out, f.fy);
+    window_add(acc.m, w.i_out, f.mi);
+    window_add(acc.fx, w.j_out, -f.fx);
+    window_add(acc.fy, w.j_out, -f.fy);
+    window_add(acc.m, w.j_out, f.mj);
+  } else
+#endif
+  {
+    alignas(64) BlockForces out;
+    std::memcpy(out.fx, &f.fx, sizeof f.fx);
+    std::memcpy(out.fy, &f.fy, sizeof f.fy);
+    std::memcpy(out.mi, &f.mi, sizeof f.mi);
+    std::memcpy(out.mj, &f.mj, sizeof f.mj);
+    scatter_group(out, 0, w, ci + k, kernel.cj + k, acc);
+  }
+  double sum = 0.0;
+  if (measure) {
+    const Lanes magnitude = lane_sqrt(f.fx * f.fx + f.fy * f.fy);
+    for (int l = 0; l < kLanes; ++l) sum += magnitude[l];
+  }
+  return sum;
+}
+
+}  // namespace bpm::detail
