@@ -64,14 +64,13 @@ namespace bpm::detail {
 #endif
 }
 
-// The windowed group w of contacts [k, k + 8): forces, history, and their
-// sum into the accumulators. Returns the sum of |contact force| (N) when
-// measure is set, summed lane by lane.
-[[gnu::always_inline]] inline double linear_group(const LinearBondedLaw& law,
-                                                  const ContactKernel& kernel,
-                                                  const BallArrays& balls, const WindowGroup& w,
-                                                  const std::uint32_t* ci, std::size_t k,
-                                                  Accumulators acc, bool measure) {
+// The forces of the windowed group w of contacts [k, k + 8), whose
+// history is updated in place.
+[[gnu::always_inline]] inline PairForceT<Lanes> linear_group_forces(const LinearBondedLaw& law,
+                                                                   const ContactKernel& kernel,
+                                                                   const BallArrays& balls,
+                                                                   const WindowGroup& w,
+                                                                   std::size_t k) {
   const auto a = window_balls(balls, w.i_base, w.di);
   const auto b = window_balls(balls, w.j_base, w.dj);
   Lanes shear;
@@ -80,6 +79,16 @@ namespace bpm::detail {
   const PairForceT<Lanes> f = pair_force(law, a, b, kernel.dt, shear, bonded);
   std::memcpy(kernel.shear + k, &shear, sizeof shear);
   store_flags(kernel.bonded + k, bonded);
+  return f;
+}
+
+// Adds them to the accumulators; returns the sum of |contact force| (N)
+// when measure is set, summed lane by lane.
+[[gnu::always_inline]] inline double add_group_forces(const PairForceT<Lanes>& f,
+                                                      const WindowGroup& w,
+                                                      const std::uint32_t* ci,
+                                                      const std::uint32_t* cj, std::size_t k,
+                                                      Accumulators acc, bool measure) {
 #if defined(__AVX512F__)
   if (w.i_out.mask && w.j_out.mask) {
     window_add(acc.fx, w.i_out, f.fx);
@@ -96,7 +105,7 @@ namespace bpm::detail {
     std::memcpy(out.fy, &f.fy, sizeof f.fy);
     std::memcpy(out.mi, &f.mi, sizeof f.mi);
     std::memcpy(out.mj, &f.mj, sizeof f.mj);
-    scatter_group(out, 0, w, ci + k, kernel.cj + k, acc);
+    scatter_group(out, 0, w, ci + k, cj + k, acc);
   }
   double sum = 0.0;
   if (measure) {

@@ -146,7 +146,20 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
     const std::uint32_t count = std::min(kGroup, nk - g), k = k0 + g;
     const WindowGroup* w = count == kGroup ? groups + g / kGroup : nullptr;
     if (linear && w && w->i_base != kNoWindow) {
-      force_sum += linear_group(*linear, kernel, balls, *w, ci, k, acc, measure);
+      // Two windowed groups side by side: their dependency chains (sqrt,
+      // divide, law) overlap in the core. They are added in order, so the
+      // result is that of one group after the other.
+      const WindowGroup* w2 = g + 2 * kGroup <= nk ? w + 1 : nullptr;
+      if (w2 && w2->i_base != kNoWindow) {
+        const auto f1 = linear_group_forces(*linear, kernel, balls, *w, k);
+        const auto f2 = linear_group_forces(*linear, kernel, balls, *w2, k + kGroup);
+        force_sum += add_group_forces(f1, *w, ci, kernel.cj, k, acc, measure);
+        force_sum += add_group_forces(f2, *w2, ci, kernel.cj, k + kGroup, acc, measure);
+        g += kGroup;
+      } else {
+        const auto f1 = linear_group_forces(*linear, kernel, balls, *w, k);
+        force_sum += add_group_forces(f1, *w, ci, kernel.cj, k, acc, measure);
+      }
       continue;
     }
     for (std::uint32_t l = 0; l < count; ++l) {
