@@ -8,10 +8,11 @@
 // computed first, so chunks can be swept by different threads.
 //
 // Layout (band_layout.hpp): contacts are stored band by band and, inside a
-// band, by slot, so the kernel reads ball states as windows, not gathers
-// (contact_staging.hpp), and adds each block of forces back to per-ball
-// accumulators through the same windows (contact_scatter.hpp). The band is
-// then advanced in one vector loop, which clears its accumulators.
+// band, by slot, so eight consecutive contacts read their balls as windows,
+// not gathers (contact_staging.hpp). Such a group is computed in registers,
+// the law instantiated for eight lanes (contact_group.hpp), and its forces
+// are added to per-ball accumulators through windows (contact_scatter.hpp).
+// The band is then advanced in one vector loop, which clears them.
 //
 // Determinism: each contact force is computed once and added in a fixed
 // order: a chunk's seams (by ball), then its contacts in storage order. The
