@@ -82,36 +82,11 @@ namespace bpm::detail {
   return f;
 }
 
-// Adds them to the accumulators; returns the sum of |contact force| (N)
-// when measure is set, summed lane by lane.
-[[gnu::always_inline]] inline double add_group_forces(const PairForceT<Lanes>& f,
-                                                      const WindowGroup& w,
-                                                      const std::uint32_t* ci,
-                                                      const std::uint32_t* cj, std::size_t k,
-                                                      Accumulators acc, bool measure) {
-#if defined(__AVX512F__)
-  if (w.i_out.mask && w.j_out.mask) {
-    window_add(acc.fx, w.i_out, f.fx);
-    window_add(acc.fy, w.i_out, f.fy);
-    window_add(acc.m, w.i_out, f.mi);
-    window_add(acc.fx, w.j_out, -f.fx);
-    window_add(acc.fy, w.j_out, -f.fy);
-    window_add(acc.m, w.j_out, f.mj);
-  } else
-#endif
-  {
-    alignas(64) BlockForces out;
-    std::memcpy(out.fx, &f.fx, sizeof f.fx);
-    std::memcpy(out.fy, &f.fy, sizeof f.fy);
-    std::memcpy(out.mi, &f.mi, sizeof f.mi);
-    std::memcpy(out.mj, &f.mj, sizeof f.mj);
-    scatter_group(out, 0, w, ci + k, cj + k, acc);
-  }
+// The sum of |contact force| (N) over the group's eight contacts, lane by lane.
+[[gnu::always_inline]] inline double force_magnitude_sum(const PairForceT<Lanes>& f) {
+  const Lanes magnitude = lane_sqrt(f.fx * f.fx + f.fy * f.fy);
   double sum = 0.0;
-  if (measure) {
-    const Lanes magnitude = lane_sqrt(f.fx * f.fx + f.fy * f.fy);
-    for (int l = 0; l < kLanes; ++l) sum += magnitude[l];
-  }
+  for (int l = 0; l < kLanes; ++l) sum += magnitude[l];
   return sum;
 }
 

@@ -1,4 +1,4 @@
-// Adding a block of contact forces to the balls' force accumulators
+// Adding a group's contact forces to the balls' force accumulators
 // (internal to the library).
 //
 // Why: summing a ball's contacts through index lists is a scalar loop of
@@ -10,13 +10,15 @@
 // cache line.
 //
 // Order: every group adds its i sides (lane order), then its j sides (lane
-// order); the vector path and the scalar fallback give the same bits
-// (sign * f is exact), and neither depends on the thread count.
+// order); the window path and the lane-by-lane path give the same bits,
+// and neither depends on the thread count.
 #pragma once
 #include <cstdint>
 #include <cstring>
 
+#include "bpm/lanes.hpp"
 #include "bpm/stepper.hpp"
+#include "contact_kernel.hpp"
 #include "contact_staging.hpp"
 
 #if defined(__AVX512F__)
@@ -25,36 +27,13 @@
 
 namespace bpm::detail {
 
-// The forces of up to kGroup contacts, one array per component.
-struct BlockForces {
-  alignas(64) double fx[kGroup], fy[kGroup], mi[kGroup], mj[kGroup];
-};
-
-// One side of contacts [at, at + count) of a block, contact by contact:
-// out[ball[l]] += sign * f[l].
-inline void side_scalar(double* out, const std::uint32_t* ball, const double* f, double sign,
-                        std::uint32_t at, std::uint32_t count) {
-  for (std::uint32_t l = at; l < at + count; ++l) out[ball[l]] += sign * f[l];
-}
-
-// Contacts [at, at + count) of a block: all i sides, then all j sides.
-inline void scatter_scalar(const BlockForces& f, std::uint32_t at, std::uint32_t count,
-                           const std::uint32_t* ci, const std::uint32_t* cj, Accumulators acc) {
-  side_scalar(acc.fx, ci, f.fx, 1.0, at, count);
-  side_scalar(acc.fy, ci, f.fy, 1.0, at, count);
-  side_scalar(acc.m, ci, f.mi, 1.0, at, count);
-  side_scalar(acc.fx, cj, f.fx, -1.0, at, count);
-  side_scalar(acc.fy, cj, f.fy, -1.0, at, count);
-  side_scalar(acc.m, cj, f.mj, 1.0, at, count);
-}
-
 #if defined(__AVX512F__)
 // out[w.base + s] += f[w.lane[s]] for the window's slots, half by half; a
 // half without a contact is not touched. Each half is one aligned cache
 // line inside one chunk (band_layout.cpp), so a plain load and store are
 // safe, and the next group's load of the same line is forwarded from the
 // store. Slots without a contact add +0.0, which changes no value.
-[[gnu::always_inline]] inline void window_add(double* out, const ScatterWindow& w, __m512d f) {
+[[gnu::always_inline]] inline void window_add(double* out, const ScatterWindow& w, Lanes f) {
   const __m512d zero = _mm512_setzero_pd();
   for (int half = 0; half < 2; ++half) {
     if (!((w.mask >> (8 * half)) & 0xFF)) continue;
@@ -67,34 +46,31 @@ inline void scatter_scalar(const BlockForces& f, std::uint32_t at, std::uint32_t
 }
 #endif
 
-// One group of kGroup contacts at block offset at; its windows are w.
-[[gnu::always_inline]] inline void scatter_group(const BlockForces& f, std::uint32_t at,
-                                                 const WindowGroup& w, const std::uint32_t* ci,
-                                                 const std::uint32_t* cj, Accumulators acc) {
+// One side of the first `count` lanes: out[ball[l]] += f[l], through the
+// side's window when it has one (w, may be null), else lane by lane.
+[[gnu::always_inline]] inline void add_side(double* out, const ScatterWindow* w,
+                                            const std::uint32_t* ball, Lanes f, int count) {
 #if defined(__AVX512F__)
-  if (w.i_out.mask) {
-    window_add(acc.fx, w.i_out, _mm512_load_pd(f.fx + at));
-    window_add(acc.fy, w.i_out, _mm512_load_pd(f.fy + at));
-    window_add(acc.m, w.i_out, _mm512_load_pd(f.mi + at));
-  } else {
-    side_scalar(acc.fx, ci, f.fx, 1.0, at, kGroup);
-    side_scalar(acc.fy, ci, f.fy, 1.0, at, kGroup);
-    side_scalar(acc.m, ci, f.mi, 1.0, at, kGroup);
-  }
-  if (w.j_out.mask) {
-    const __m512d zero = _mm512_setzero_pd();
-    window_add(acc.fx, w.j_out, _mm512_sub_pd(zero, _mm512_load_pd(f.fx + at)));
-    window_add(acc.fy, w.j_out, _mm512_sub_pd(zero, _mm512_load_pd(f.fy + at)));
-    window_add(acc.m, w.j_out, _mm512_load_pd(f.mj + at));
-  } else {
-    side_scalar(acc.fx, cj, f.fx, -1.0, at, kGroup);
-    side_scalar(acc.fy, cj, f.fy, -1.0, at, kGroup);
-    side_scalar(acc.m, cj, f.mj, 1.0, at, kGroup);
-  }
+  if (w && w->mask) return window_add(out, *w, f);
 #else
   (void)w;
-  scatter_scalar(f, at, kGroup, ci, cj, acc);
 #endif
+  for (int l = 0; l < count; ++l) out[ball[l]] += f[l];
+}
+
+// The forces of the first `count` contacts of a group (all eight when it
+// has windows, w) on their balls: every i side, then every j side.
+[[gnu::always_inline]] inline void add_forces(const PairForceT<Lanes>& f, const WindowGroup* w,
+                                              const std::uint32_t* ci, const std::uint32_t* cj,
+                                              int count, Accumulators acc) {
+  const ScatterWindow* wi = w ? &w->i_out : nullptr;
+  const ScatterWindow* wj = w ? &w->j_out : nullptr;
+  add_side(acc.fx, wi, ci, f.fx, count);
+  add_side(acc.fy, wi, ci, f.fy, count);
+  add_side(acc.m, wi, ci, f.mi, count);
+  add_side(acc.fx, wj, cj, -f.fx, count);
+  add_side(acc.fy, wj, cj, -f.fy, count);
+  add_side(acc.m, wj, cj, f.mj, count);
 }
 
 }  // namespace bpm::detail

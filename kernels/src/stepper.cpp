@@ -141,38 +141,43 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
                           const detail::WindowGroup* groups, std::uint32_t k0, std::uint32_t nk,
                           detail::Accumulators acc, bool measure) {
   using namespace detail;
-  alignas(64) BlockForces f;
+  auto windowed = [&](std::uint32_t g) {  // group at g computed eight at a time
+    return linear && g + kGroup <= nk && groups[g / kGroup].i_base != kNoWindow;
+  };
   double force_sum = 0.0;
   for (std::uint32_t g = 0; g < nk; g += kGroup) {
-    const std::uint32_t count = std::min(kGroup, nk - g), k = k0 + g;
-    const WindowGroup* w = count == kGroup ? groups + g / kGroup : nullptr;
-    if (linear && w && w->i_base != kNoWindow) {
+    const std::uint32_t k = k0 + g;
+    const WindowGroup* w = g + kGroup <= nk ? groups + g / kGroup : nullptr;
+    if (windowed(g)) {
       // Two windowed groups side by side: their dependency chains (sqrt,
       // divide, law) overlap in the core. They are added in order, so the
       // result is that of one group after the other.
-      const WindowGroup* w2 = g + 2 * kGroup <= nk ? w + 1 : nullptr;
-      if (w2 && w2->i_base != kNoWindow) {
-        const auto f1 = linear_group_forces(*linear, kernel, balls, *w, k);
-        const auto f2 = linear_group_forces(*linear, kernel, balls, *w2, k + kGroup);
-        force_sum += add_group_forces(f1, *w, ci, kernel.cj, k, acc, measure);
-        force_sum += add_group_forces(f2, *w2, ci, kernel.cj, k + kGroup, acc, measure);
+      const auto f1 = linear_group_forces(*linear, kernel, balls, *w, k);
+      if (windowed(g + kGroup)) {
+        const auto f2 = linear_group_forces(*linear, kernel, balls, w[1], k + kGroup);
+        add_forces(f1, w, ci + k, kernel.cj + k, kGroup, acc);
+        add_forces(f2, w + 1, ci + k + kGroup, kernel.cj + k + kGroup, kGroup, acc);
+        if (measure) {
+          force_sum += force_magnitude_sum(f1);
+          force_sum += force_magnitude_sum(f2);
+        }
         g += kGroup;
       } else {
-        const auto f1 = linear_group_forces(*linear, kernel, balls, *w, k);
-        force_sum += add_group_forces(f1, *w, ci, kernel.cj, k, acc, measure);
+        add_forces(f1, w, ci + k, kernel.cj + k, kGroup, acc);
+        if (measure) force_sum += force_magnitude_sum(f1);
       }
       continue;
     }
-    for (std::uint32_t l = 0; l < count; ++l) {
+    // contact by contact through the law table
+    const int count = static_cast<int>(std::min(kGroup, nk - g));
+    PairForceT<Lanes> f{};
+    for (int l = 0; l < count; ++l) {
       const auto pf = kernel(ci[k + l], k + l);
       f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
     }
-    if (w)
-      scatter_group(f, 0, *w, ci + k, kernel.cj + k, acc);
-    else
-      scatter_scalar(f, 0, count, ci + k, kernel.cj + k, acc);
+    add_forces(f, w, ci + k, kernel.cj + k, count, acc);
     if (measure)  // sqrt, not hypot: forces are far from overflow
-      for (std::uint32_t l = 0; l < count; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
+      for (int l = 0; l < count; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
   }
   return force_sum;
 }

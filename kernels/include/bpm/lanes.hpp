@@ -26,7 +26,7 @@ inline double lane_min(double a, double b) { return b < a ? b : a; }  // std::mi
 inline double lane_max(double a, double b) { return a < b ? b : a; }  // std::max
 inline bool lane_not(bool m) { return !m; }
 
-inline Lanes lane_abs(Lanes a) { return a < 0.0 ? -a : a; }
+inline Lanes lane_abs(Lanes a) { return (Lanes)((LaneMask)a & 0x7fffffffffffffffL); }  // sign bit off
 inline Lanes lane_min(Lanes a, Lanes b) { return b < a ? b : a; }
 inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }
 inline LaneMask lane_not(LaneMask m) { return ~m; }
