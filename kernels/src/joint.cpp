@@ -18,12 +18,10 @@ JointParams JointParams::from_json(const json& j, const Model& rock) {
   p.height_fraction = require_number(j, "height_fraction", 0.05, 0.95);
   p.band_half_width = require_number(j, "band_half_width_m", 0.0, 0.5 * b.height());
   p.wall_gap = require_positive(j, "wall_gap_m", 0.5 * b.height());
-  if (j.contains("deletion")) {
-    const std::string d = require_string(j, "deletion");
-    if (d != "nearer" && d != "fewest")
-      throw InputError("parameter 'deletion' = \"" + d + "\" is not one of nearer, fewest");
-    p.deletion = d == "fewest" ? JointParams::Deletion::kFewest : JointParams::Deletion::kNearer;
-  }
+  const std::string d = require_string(j, "deletion");
+  if (d != "nearer" && d != "fewest")
+    throw InputError("parameter 'deletion' = \"" + d + "\" is not one of nearer, fewest");
+  p.deletion = d == "fewest" ? JointParams::Deletion::kFewest : JointParams::Deletion::kNearer;
   p.law = {rock_law->p.kn,
            rock_law->p.ks,
            require_positive(j, "d_ki", 1.0),

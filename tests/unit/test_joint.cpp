@@ -21,7 +21,8 @@ bpm::Model small_lattice() {
 
 bpm::json joint_params() {
   return {{"height_fraction", 0.5}, {"band_half_width_m", 0.7e-3}, {"wall_gap_m", 1.33e-3},
-          {"d_ki", 0.01}, {"d_kf", 1.0}, {"d_radius", 0.1}, {"friction", 0.5}};
+          {"deletion", "nearer"}, {"d_ki", 0.01}, {"d_kf", 1.0}, {"d_radius", 0.1},
+          {"friction", 0.5}};
 }
 
 bool halves_apart(const bpm::Model& m, double y) {
@@ -105,6 +106,13 @@ TEST(Joint, BadParametersAreRefused) {
   auto j = joint_params();
   j["deletion"] = "random";
   EXPECT_THROW(bpm::JointParams::from_json(j, m), bpm::InputError);
+  j.erase("deletion");  // required, like every other key: no hidden default
+  try {
+    bpm::JointParams::from_json(j, m);
+    ADD_FAILURE() << "a missing 'deletion' was accepted";
+  } catch (const bpm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'deletion'"), std::string::npos) << e.what();
+  }
 }
 
 // Fig. 7: with too soft a contact, opposite balls pass through each other and

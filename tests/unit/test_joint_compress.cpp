@@ -17,7 +17,7 @@ bpm::Model small_rock() { return bpm::test::small_bpm(0.04, 0.02, 11); }
 bpm::json test_params() {
   return {{"mode", "joint"},
           {"joint", {{"height_fraction", 0.5}, {"band_half_width_m", 0.0},
-                     {"wall_gap_m", 1.33e-3}, {"d_ki", 0.01}, {"d_kf", 1.0},
+                     {"wall_gap_m", 1.33e-3}, {"deletion", "nearer"}, {"d_ki", 0.01}, {"d_kf", 1.0},
                      {"d_radius", 0.1}, {"friction", 0.5}}},
           {"compression", {{"stress_min_Pa", 0.5e6}, {"stress_max_Pa", 120e6},
                            {"n_increments", 8}, {"required_Pa", {1e6, 120e6}},

@@ -53,8 +53,8 @@ const Runs& runs() {
     auto rock = small_rock();
     auto intact = rock;
     const bpm::json jp = {{"height_fraction", 0.5}, {"band_half_width_m", 0.6e-3},
-                          {"wall_gap_m", 1.33e-3}, {"d_ki", 0.01}, {"d_kf", 1.0},
-                          {"d_radius", 0.1}, {"friction", 0.5}};
+                          {"wall_gap_m", 1.33e-3}, {"deletion", "nearer"}, {"d_ki", 0.01},
+                          {"d_kf", 1.0}, {"d_radius", 0.1}, {"friction", 0.5}};
     bpm::cut_joint(rock, bpm::JointParams::from_json(jp, rock));
     const auto p = inject_params();
     bpm::compress_normal(rock, compression(p.stress));

@@ -20,7 +20,7 @@ struct JointParams {
   //            and leaves faces that meet at more points: in the paper's
   //            specimen 54 balls against 62, and 8 pairs within 100 um of
   //            touching against 2.
-  enum class Deletion { kNearer, kFewest } deletion = Deletion::kNearer;
+  enum class Deletion { kNearer, kFewest } deletion = Deletion::kFewest;  // "deletion", required
   JointBilinearLaw::Params law;
   // kn_N_per_m / ks_N_per_m of the law are the rock's (law 0 of the model).
   static JointParams from_json(const json& j, const Model& rock);
