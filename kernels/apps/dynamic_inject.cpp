@@ -5,9 +5,10 @@
 // (bpm/joint_dynamic.hpp). --state is the compressed jointed state; the
 // reference is --reference-state, the intact specimen compressed to the same
 // stress_Pa (`compress` mode joint writes it as states/intact/<stress>MPa.bin,
-// bpm/joint_compress.hpp). Both runs get the same transition and pulse and record at the same positions; --traces and --reference-traces
-// are the inputs of `extract-waves` joint mode, --snapshots the velocity
-// snapshots of the joint run around the joint while the wave crosses it.
+// bpm/joint_compress.hpp). Both runs get the same transition and pulse and
+// record at the same positions; --traces and --reference-traces are the
+// inputs of `extract-waves` joint mode, --snapshots the velocity snapshots of
+// the joint run around the joint while the wave crosses it.
 #include "app_main.hpp"
 #include "bpm/io.hpp"
 #include "bpm/joint_dynamic.hpp"

@@ -38,7 +38,9 @@ static void BM_StepHexLattice(benchmark::State& state) { step_wave_test(state, p
 BENCHMARK(BM_StepHexLattice)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // The same lattice 60 mm high (~3,500 disks), whose state fits in L2: the
 // difference to the full lattice is the cost of moving bytes from L3.
-static void BM_StepHexLatticeShort(benchmark::State& state) { step_wave_test(state, paper_hex_lattice(0.06)); }
+static void BM_StepHexLatticeShort(benchmark::State& state) {
+  step_wave_test(state, paper_hex_lattice(0.06));
+}
 BENCHMARK(BM_StepHexLatticeShort)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 int main(int argc, char** argv) {

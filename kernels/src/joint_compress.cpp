@@ -185,9 +185,10 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir) 
   Model intact = m;
   json cut = cut_joint(m, jp);
   save_state(out_dir + "/jointed.bin", m);
-  const auto reference = compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
-    if (cp.is_required(pt.stress)) save_state(state_path("/states/intact", pt.stress), model);
-  });
+  const auto reference =
+      compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
+        if (cp.is_required(pt.stress)) save_state(state_path("/states/intact", pt.stress), model);
+      });
   json maps = json::array();
   const auto points = compress_normal(m, cp, [&](const Model& model, const CompressionPoint& pt) {
     save_state(state_path("/states", pt.stress), model);

@@ -60,7 +60,8 @@ json closure_report(const std::vector<CompressionPoint>& joint,
 // copy of the intact specimen and then the jointed one through the same
 // schedule, writes <out_dir>/states/<stress>MPa.bin after every increment
 // (and <out_dir>/states/intact/<stress>MPa.bin, the intact specimen, at the
-// required stresses: the wave runs' unjointed reference), and returns the closure report with the joint report and contact maps.
+// required stresses: the wave runs' unjointed reference), and returns the
+// closure report with the joint report and contact maps.
 json run_joint_compression(Model& m, const json& params, const std::string& out_dir);
 
 // Joint-law contacts of the model now: wall-ball positions in contact and in
