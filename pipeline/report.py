@@ -19,6 +19,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stage_runner import param_hash, write_text_atomic  # noqa: E402
+import verification_params  # noqa: E402
 
 # (file stem, caption). Figures the study did not make are listed as missing.
 FIGURES = [
@@ -165,17 +166,19 @@ def verification_rows(summary_path):
         return [row("absorbing efficiency and linear-interface DDT", None, "> 99 %", "–", None)]
     with open(summary_path) as handle:
         s = json.load(handle)
+    vp = verification_params
     eff = s["absorbing"]["efficiency"]
-    rows = [row("absorbing efficiency, P at normal incidence (%)", 100 * eff, "> 99 %", "> 99 %",
-                eff > 0.99, "{:.3f}")]
+    rows = [row("absorbing efficiency, P at normal incidence (%)", 100 * eff, "> 99 %",
+                f"> {100 * vp.EFFICIENCY_MIN:g} %", eff > vp.EFFICIENCY_MIN, "{:.3f}")]
     for r in s["interfaces"]:
         tag = f"K = {r['K_over_omega_Z']:g} ωZ"
         for key, name in (("error_T", "K_T"), ("error_R", "K_R")):
             rows.append(row(f"linear interface {tag}: {name} error (%)", 100 * r[key], "–",
-                            "±3 %", abs(r[key]) <= 0.03, "{:+.2f}"))
+                            f"±{100 * vp.K_TOLERANCE:g} %", abs(r[key]) <= vp.K_TOLERANCE,
+                            "{:+.2f}"))
         e = r["max_energy_error_band"]
         rows.append(row(f"linear interface {tag}: max \\|R²+T²−1\\| in band (%)", 100 * e, "–",
-                        "< 1 %", e < 0.01, "{:.2f}"))
+                        f"≤ {100 * vp.ENERGY_TOLERANCE:g} %", e <= vp.ENERGY_TOLERANCE, "{:.2f}"))
     return rows
 
 

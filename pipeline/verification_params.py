@@ -36,6 +36,11 @@ LI_OFFSET = 0.135        # reflected and transmitted sections, below and above t
 LI_WINDOW_PRE = 100e-6   # the Ricker's full lead (1.5 / f)
 LI_WINDOW = 400e-6       # holds the soft interface's tails (time constant Z / 2K = 53 us)
 
+# The verdicts, shared by summary() and the report (pipeline/report.py).
+EFFICIENCY_MIN = 0.99    # absorbing efficiency must exceed it (the paper: more than 99 %)
+K_TOLERANCE = 0.03       # |K_T / K - 1| and |K_R / K - 1| at most
+ENERGY_TOLERANCE = 0.01  # max |R|^2 + |T|^2 - 1 in the band, at most
+
 
 def stiffness_label(spec):
     """File label of a K / (omega Z) value: 0.1 -> "K0p1"."""
@@ -157,6 +162,9 @@ def summary(config, reflection, ddts):
                           "frequency_Hz": ABSORB_FREQUENCY,
                           "probe_below_top_m": ABSORB_HEIGHT - ABSORB_PROBE},
             "interfaces": rows, "metrics": metrics,
-            "checks": {"absorbing_efficiency_above_99_percent": 1 - reflection["reflection"] > 0.99,
-                       "interface_K_within_3_percent": worst_k is not None and worst_k <= 0.03,
-                       "interface_energy_within_1_percent": worst_e is not None and worst_e <= 0.01}}
+            "checks": {"absorbing_efficiency_above_99_percent":
+                       1 - reflection["reflection"] > EFFICIENCY_MIN,
+                       "interface_K_within_3_percent":
+                       worst_k is not None and worst_k <= K_TOLERANCE,
+                       "interface_energy_within_1_percent":
+                       worst_e is not None and worst_e <= ENERGY_TOLERANCE}}
