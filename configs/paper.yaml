@@ -45,7 +45,10 @@ packings:
     # typical overlap at the isotropic stress (u0 = 2 r sigma0 / kn = 2 nm).
     bond_gap_m: 1.0e-9
     floater_contacts: 3
-    equilibrium_ratio: 1.0e-4
+    # The release must leave the rock at rest for the wave tests: at 1e-4 the residual
+    # forces set the whole specimen drifting at up to 4 mm/s, a third of the pulse's
+    # 8.8 mm/s; at 1e-7 the drift stays below 1 um/s (24,000 more static steps, 8 s).
+    equilibrium_ratio: 1.0e-7
     seed: 1
     c_p_guess_m_s: 4191.0
     c_s_guess_m_s: 2560.0

@@ -64,6 +64,13 @@ def row(name, value, paper, tolerance, ok, fmt="{:.4g}"):
             "verdict": verdict}
 
 
+def text_row(name, text, paper, tolerance, ok):
+    """A row whose reproduced value is a word, not a number (None: not run)."""
+    verdict = "–" if text is None or ok is None else ("pass" if ok else "FAIL")
+    return {"name": name, "value": "not run" if text is None else text, "paper": paper,
+            "tolerance": tolerance, "verdict": verdict}
+
+
 def within(value, target, rel):
     return None if value is None else abs(value / target - 1.0) <= rel
 
@@ -82,9 +89,14 @@ def wave_rows(res):
         band = (f"{m['dispersion_f_min'] / 1e3:g}–{m['dispersion_f_max'] / 1e3:g} kHz"
                 if d is not None else "")
         if bpm:
-            ok = None if d is None else (0.0 < d <= 0.06)
+            # issue 4: "changes by a few percent (the paper has about +3 %); report the
+            # sign and size": the size is judged, the sign gets a row of its own
+            ok = None if d is None else (abs(d) <= 0.06)
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
-                            "+3 %", "rises by a few % (0 to +6 %)", ok, "{:+.2f} %"))
+                            "+3 %", "changes by a few % (|Δ| ≤ 6 %)", ok, "{:+.2f} %"))
+            rows.append(text_row(f"dispersion sign {case}",
+                                 None if d is None else ("rises" if d > 0 else "falls"),
+                                 "rises", "the paper's sign", None if d is None else d > 0))
         else:
             ok = None if d is None else abs(d) <= 0.015
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
@@ -95,9 +107,8 @@ def wave_rows(res):
     lods = {c: res.get(c, {}).get("lambda_over_d_5pct") for c in PAPER_LOD}
     if lods["bpm"] is not None and all(v is not None for v in lods.values()):
         most = max(lods, key=lambda c: lods[c])
-        rows.append(row("packing needing the most particles per wavelength", None, "BPM",
-                        "the BPM", most == "bpm"))
-        rows[-1]["value"] = most
+        rows.append(text_row("packing needing the most particles per wavelength", most, "BPM",
+                             "the BPM", most == "bpm"))
         rows[-1]["verdict"] = "pass" if most == "bpm" else "FAIL"
     return rows
 
@@ -146,9 +157,8 @@ def joint_rows(summary_path, compress, runs):
         rows.append(row(f"dynamic / static stiffness at {tag}", ratio, "> 1", "> 1",
                         None if ratio is None else ratio > 1, "{:.2f}"))
     for name, ok in s["checks"].items():
-        rows.append(row(f"check: {name.replace('_', ' ')}", None, "–", "–", ok))
-        rows[-1]["value"] = "yes" if ok else "no"
-        rows[-1]["verdict"] = "pass" if ok else "FAIL"
+        rows.append(text_row(f"check: {name.replace('_', ' ')}", "yes" if ok else "no", "–", "–",
+                             ok))
     rise = compress.get("bpm", {}).get("stiffness_rise_1_120MPa")
     rows.append(row("static tangent stiffness rise 1 → 120 MPa", rise, "rises", "≥ 10×",
                     None if rise is None else rise >= 10, "{:.1f}×"))

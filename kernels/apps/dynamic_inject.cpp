@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
     bpm::write_json_atomically(summary, {
         {"n_particles", model.particles.size()}, {"steps", steps}, {"wall_time_s", wall},
         {"metrics", {{{"name", "wall_time"}, {"value", wall}, {"unit", "s"}},
-                     {{"name", "ns_per_particle_step"}, {"value", ns}, {"unit", "ns"}}}}});
+                     {{"name", "ns_per_particle_step"}, {"value", ns}, {"unit", "ns"}},
+                     {{"name", "pre_arrival_motion"}, {"value", t.meta["pre_arrival_motion"]},
+                      {"unit", "1"}}}}});
   });
 }

@@ -1,6 +1,8 @@
 #include "bpm/wave.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "bpm/progress.hpp"
 
@@ -73,6 +75,51 @@ std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTe
   return {bottom, top, left, right};
 }
 
+namespace {
+
+// A wave test starts from rest, or its probes record their own drift as the
+// wave. Nothing can reach a section before the fastest signal of the
+// assembly: a straight chain of touching disks carries one at
+// 2 sqrt(kn / (pi rho_ball)), which is at most 1.5 c_p in the paper's packings
+// (the rectangular lattice's c_p itself; 1.44 c_p in the BPM). So until
+//   t_k = (h_k - h_0) / (2 c_p)
+// every probe of section k must be still: moving faster than kQuietFraction
+// of the pulse amplitude there stops the run (a packing relaxed too loosely
+// drifts at up to a third of the amplitude; configs: equilibrium_ratio).
+constexpr double kQuietFraction = 0.01;
+
+struct StillnessCheck {
+  std::vector<double> until;  // s, t_k per section
+  double limit;               // m/s
+  double largest = 0.0;       // m/s, fastest probe before its t_k
+
+  StillnessCheck(const Probes& probes, const WaveTestParams& w)
+      : limit(kQuietFraction * w.amplitude) {
+    for (double h : probes.heights)
+      until.push_back((h - probes.heights.front()) / (2.0 * w.absorb_cp));
+  }
+  void check(const Model& m, const Probes& probes, double t) {
+    const auto& p = m.particles;
+    for (std::size_t k = 0; k < probes.balls.size(); ++k) {
+      if (t >= until[k]) continue;
+      for (auto i : probes.balls[k]) {
+        const double v = std::hypot(p.vx[i], p.vy[i]);
+        largest = std::max(largest, v);
+        if (v > limit) {
+          std::ostringstream msg;
+          msg << "the state is not at rest: probe ball " << p.id[i] << " of section " << k
+              << " moves at " << v << " m/s (more than " << 100.0 * kQuietFraction
+              << " % of the pulse amplitude) at t = " << t << " s, before any wave can reach it"
+              << " (t < " << until[k] << " s); relax the packing to a lower equilibrium_ratio";
+          throw SimulationError(msg.str());
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
 Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   const Probes probes = choose_probes(m, w.sections, w.probes_per_section);
   StepSettings s{.dt = w.dt};
@@ -111,6 +158,7 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   for (auto& ch : t.data) ch.reserve(n_samples);
 
   Progress progress("dynamic-inject", n_steps);
+  StillnessCheck still(probes, w);
   const auto& p = m.particles;
   for (long k = 0; k < n_steps; ++k) {
     const double t_half = stepper.time() + 0.5 * w.dt;
@@ -123,10 +171,12 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
           t.data[c++].push_back(p.vx[i]);
         }
       t.data[c].push_back(input(t_half));
+      still.check(m, probes, t_half);
     }
     if (show_progress) progress.update(k, stepper.time());
   }
   if (show_progress) progress.finish(n_steps, stepper.time());
+  t.meta["pre_arrival_motion"] = still.largest / w.amplitude;
   return t;
 }
 

@@ -157,12 +157,14 @@ properties:
             maximum: 6
             default: 3
           equilibrium_ratio:
-            description: "kind bpm: mean unbalanced / mean contact force that ends a genesis stage."
+            description: "kind bpm: mean unbalanced / mean contact force that ends the release
+              (genesis step 5). Wave tests need the rock at rest: dynamic-inject stops when a
+              probe moves faster than 1 % of the pulse amplitude before any wave can reach it."
             unit: "1"
             type: number
             exclusiveMinimum: 0
             maximum: 0.1
-            default: 1.0e-3
+            default: 1.0e-7
           seed:
             description: "kind bpm: seed of the random placement."
             unit: "1"

@@ -48,3 +48,28 @@ def test_a_wrong_speed_fails_and_figures_are_listed(tmp_path):
     assert line_of(text, "| E, tangent mean").endswith("| pass |")
     assert "![Fig. 11" in text and "Fig. 21: dynamic (DDT)" in text
     assert "config hash" in text and "| resolution | 1 |" in text
+
+
+def test_word_rows_are_judged(tmp_path):
+    # the BPM's dispersion: its size within a few % passes, its sign against the paper's
+    # rise is judged on its own row; the packing needing most particles per wavelength too
+    def resolution(case, dispersion, lod):
+        return run_record("resolution", case,
+                          [("c_p_mean", 4000.0, "m/s"), ("dispersion_fmin_fmax", dispersion, "1"),
+                           ("dispersion_f_min", 5e3, "Hz"), ("dispersion_f_max", 2e5, "Hz"),
+                           ("lambda_over_d_5pct", lod, "1")])
+    results = tmp_path / "results" / "t"
+    records = [resolution("bpm", -0.03, 70.0), resolution("rectangular", -0.007, 27.0),
+               resolution("hexa_kn_ks", -0.009, 37.0), resolution("hexa_kn_2.5ks", -0.009, 80.0)]
+    db = results / "results.sqlite"
+    bpmwave_db.main(["ingest", "--db", str(db), *write_runs(tmp_path / "runs", records)])
+    config = tmp_path / "config.json"
+    config.write_text(json.dumps({"name": "t"}))
+    out = results / "report.md"
+    report.main(["--results", str(results), "--config-json", str(config), "--out", str(out)])
+    text = out.read_text()
+    assert line_of(text, "| dispersion bpm (5–200 kHz)").endswith("| pass |")
+    sign = line_of(text, "| dispersion sign bpm")
+    assert sign.split("|")[2].strip() == "falls" and sign.endswith("| FAIL |")
+    most = line_of(text, "| packing needing the most")
+    assert most.split("|")[2].strip() == "hexa_kn_2.5ks" and most.endswith("| FAIL |")

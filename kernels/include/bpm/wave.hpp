@@ -44,6 +44,10 @@ std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTe
 // Runs the test and returns traces: vy and vx of every probe ball, channels
 // "s<k>p<m>_vy" / "s<k>p<m>_vx", and the injected velocity "input_vy".
 // Sample n is at t = (n*record_every + 1/2) dt: velocities live at half steps.
+// The model must start at rest: a probe moving faster than 1 % of the
+// amplitude before any wave can reach its section stops the run
+// (SimulationError); meta "pre_arrival_motion" is the fastest such probe
+// speed over the amplitude (wave.cpp).
 Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress);
 
 }  // namespace bpm
