@@ -32,8 +32,8 @@ packings:
   # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
   bpm:
     kind: bpm
-    # On: the paper's rock. Its genesis gives 16.1 % porosity, not the paper's 14.3 %, and a
-    # lower modulus and c_p (README, Status): the results are reported beside the paper's.
+    # On: the paper's rock. Its genesis gives 16.1 % porosity, not the paper's 14.3 %: a random
+    # packing of these radii jams at about 16 % (README, Status).
     enabled: true
     ks_over_kn: 0.4
     rho_ball_kg_m3: 3150.0
@@ -41,9 +41,13 @@ packings:
     radius_max_m: 0.00083
     porosity: 0.143
     isotropic_stress_Pa: 1.0e+5
-    # Gap bonds carry the tension kn * gap from the start: 1 nm is half the
-    # typical overlap at the isotropic stress (u0 = 2 r sigma0 / kn = 2 nm).
-    bond_gap_m: 1.0e-9
+    # The one genesis parameter the paper does not give, and the one E, c_p and the
+    # scattering loss follow (README, "The bond gap"): bonding pairs closer than 10 um
+    # (1.5 % of the mean radius) gives 4.1 bonds per ball, and with it the paper's E, nu,
+    # c_p and lambda/d together; 1 nm gives 3.67 bonds, E 37 GPa and c_p 3,590 m/s.
+    # A gap bond carries the tension kn * gap from the start (locked-in forces of
+    # 28 kN on average, against 3 kN at 1 nm).
+    bond_gap_m: 1.0e-5
     floater_contacts: 3
     # The release must leave the rock at rest for the wave tests: at 1e-4 the residual
     # forces set the whole specimen drifting at up to 4 mm/s, a third of the pulse's
