@@ -122,6 +122,10 @@ def rock_rows(packing, uniaxial, runs):
         row("BPM particles N", n, "34,773", "±7 %", within(n, 34773, 0.07), "{:.0f}"),
         row("BPM porosity (vessel, %)", None if por is None else 100 * por, "14.3 %", "±0.3 %",
             None if por is None else abs(100 * por - 14.3) <= 0.3, "{:.2f}"),
+        row("BPM porosity (interior, 5 mm in, %)",
+            None if p.get("porosity_interior") is None else 100 * p["porosity_interior"],
+            "14.3 %", "±0.3 %", None if p.get("porosity_interior") is None
+            else abs(100 * p["porosity_interior"] - 14.3) <= 0.3, "{:.2f}"),
         row("BPM floaters (%)", None if not p else 100 * p.get("floater_fraction", 0), "–",
             "≤ 1 %", None if not p else p.get("floater_fraction", 1) <= 0.01, "{:.2f}"),
         row("E, tangent mean (GPa)", None if e is None else e / 1e9, "43.5", "±10 %",

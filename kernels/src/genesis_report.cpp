@@ -164,6 +164,14 @@ json bpm_packing_report(const Model& m, const GenesisLog& log) {
   r["porosity_vessel"] = 1.0 - disk_area / vessel;
   r["porosity_vessel_definition"] =
       "1 - (sum of disk areas) / (vessel area after the isotropic-stress wall servo)";
+  // away from the walls' looser first layers: the window 5 mm in from every side
+  const double inset = 5e-3;
+  const Box inner{b.xmin + inset, b.xmax - inset, b.ymin + inset, b.ymax - inset};
+  double inner_disks = 0.0;
+  for (std::size_t i = 0; i < n; ++i) inner_disks += disk_area_in(inner, p.x[i], p.y[i], p.radius[i]);
+  r["porosity_interior"] = 1.0 - inner_disks / (inner.width() * inner.height());
+  r["porosity_interior_definition"] =
+      "1 - (disk area inside the bounding box inset by 5 mm on every side) / (its area)";
   r["balls_deleted_unbonded"] = m.meta.contains("genesis")
                                     ? m.meta["genesis"].value("balls_deleted_unbonded", 0)
                                     : 0;
@@ -183,6 +191,7 @@ json bpm_packing_report(const Model& m, const GenesisLog& log) {
   add("radius_below_range", static_cast<double>(below), "1");
   add("radius_max", rmax, "m");
   add("porosity_vessel", r["porosity_vessel"], "1");
+  add("porosity_interior", r["porosity_interior"], "1");
   add("residual_stress_centre_xx", s_mid[0], "Pa");
   add("residual_stress_centre_yy", s_mid[1], "Pa");
   add("bf_depth_top", bf["top"], "1");

@@ -120,12 +120,14 @@ std::array<double, 3> touching_three(const Vessel& v, const std::vector<std::uin
         double qx = px, qy = py;
         bool ok = false;
         for (int it = 0; it < 30; ++it) {
-          double g[3], ux[3], uy[3];
+          double g[3] = {}, ux[3] = {}, uy[3] = {};
+          bool on_a_centre = false;  // no direction from a ball's own centre
           for (int m = 0; m < 3; ++m) {
             const double dx = qx - v.x[id[m]], dy = qy - v.y[id[m]], d = std::hypot(dx, dy);
-            if (d == 0.0) break;
+            if (d == 0.0) { on_a_centre = true; break; }
             g[m] = d - v.r[id[m]]; ux[m] = dx / d; uy[m] = dy / d;
           }
+          if (on_a_centre) break;
           const double f1 = g[0] - g[1], f2 = g[0] - g[2];
           if (std::abs(f1) + std::abs(f2) < 1e-13) { ok = true; break; }
           const double a11 = ux[0] - ux[1], a12 = uy[0] - uy[1];

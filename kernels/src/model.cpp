@@ -47,6 +47,22 @@ void remove_particles(Model& m, const std::vector<char>& keep) {
   m.particles.compact(keep);
 }
 
+double disk_area_in(const Box& w, double x, double y, double r) {
+  if (x - r >= w.xmin && x + r <= w.xmax && y - r >= w.ymin && y + r <= w.ymax)
+    return kPi * r * r;
+  const double x0 = std::max(w.xmin, x - r), x1 = std::min(w.xmax, x + r);
+  if (x1 <= x0 || y + r <= w.ymin || y - r >= w.ymax) return 0.0;
+  constexpr int kStrips = 256;
+  const double h = (x1 - x0) / kStrips;
+  double area = 0.0;
+  for (int k = 0; k < kStrips; ++k) {
+    const double dx = x0 + (k + 0.5) * h - x;
+    const double half = std::sqrt(std::max(0.0, r * r - dx * dx));
+    area += std::max(0.0, std::min(w.ymax, y + half) - std::max(w.ymin, y - half)) * h;
+  }
+  return area;
+}
+
 Box bounding_box(const Particles& p) {
   Box b{kInf, -kInf, kInf, -kInf};
   for (std::size_t i = 0; i < p.size(); ++i) {

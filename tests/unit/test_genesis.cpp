@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -135,4 +136,23 @@ TEST(Genesis, StripDepthIsCappedAgainstAnOutlier) {
   m.particles.add(0.5 * (b.xmin + b.xmax), b.ymin - 0.05, p.r_min, p.rho_ball);
   const auto d = bpm::assign_bpm_strips(m, p.strip_depth);
   for (double di : d) EXPECT_LE(di, 4.0 * p.r_max);
+}
+
+// The interior porosity sums the disk area inside a window. The part of a
+// disk inside an axis-aligned box is, by symmetry, the whole disk when it is
+// inside, half when its centre is on an edge, a quarter on a corner and none
+// outside; for a chord cut at distance a from the centre it is
+//   r^2 (pi/2 + asin(a/r)) + a sqrt(r^2 - a^2)  (the larger segment).
+// The midpoint rule promises 1e-4 of pi r^2.
+TEST(Genesis, DiskAreaInsideABox) {
+  const bpm::Box w{0.0, 1.0, 0.0, 2.0};
+  const double r = 0.1, full = bpm::kPi * r * r, tol = 1e-4 * full;
+  EXPECT_EQ(bpm::disk_area_in(w, 0.5, 1.0, r), full);
+  EXPECT_NEAR(bpm::disk_area_in(w, 0.0, 1.0, r), 0.5 * full, tol);
+  EXPECT_NEAR(bpm::disk_area_in(w, 0.5, 2.0, r), 0.5 * full, tol);
+  EXPECT_NEAR(bpm::disk_area_in(w, 1.0, 0.0, r), 0.25 * full, tol);
+  EXPECT_EQ(bpm::disk_area_in(w, -0.2, 1.0, r), 0.0);
+  const double a = 0.04;  // centre a inside the right edge
+  const double segment = r * r * (0.5 * bpm::kPi + std::asin(a / r)) + a * std::sqrt(r * r - a * a);
+  EXPECT_NEAR(bpm::disk_area_in(w, 1.0 - a, 1.0, r), segment, tol);
 }

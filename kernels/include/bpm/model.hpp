@@ -41,6 +41,10 @@ struct Box {
   double height() const { return ymax - ymin; }
 };
 Box bounding_box(const Particles& p);
+// m^2, the part of the disk of radius r centred at (x, y) that lies inside
+// w: exact for a disk wholly inside or outside, else by the midpoint rule
+// over 256 strips (relative error below 1e-4 of pi r^2).
+double disk_area_in(const Box& w, double x, double y, double r);
 // Index of the ball whose centre is nearest to (x, y) m; 0 for an empty set.
 std::uint32_t nearest_ball(const Particles& p, double x, double y);
 
