@@ -51,7 +51,8 @@ packings:
     floater_contacts: 3
     # The release must leave the rock at rest for the wave tests: at 1e-4 the residual
     # forces set the whole specimen drifting at up to 4 mm/s, a third of the pulse's
-    # 8.8 mm/s; at 1e-7 the drift stays below 1 um/s (24,000 more static steps, 8 s).
+    # 8.8 mm/s; at 1e-7 no probe moves faster than 0.09 % of it before the wave arrives
+    # (metric pre_arrival_motion), for about 24,000 more static steps.
     equilibrium_ratio: 1.0e-7
     seed: 1
     c_p_guess_m_s: 4191.0

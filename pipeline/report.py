@@ -109,23 +109,19 @@ def wave_rows(res):
         most = max(lods, key=lambda c: lods[c])
         rows.append(text_row("packing needing the most particles per wavelength", most, "BPM",
                              "the BPM", most == "bpm"))
-        rows[-1]["verdict"] = "pass" if most == "bpm" else "FAIL"
     return rows
 
 
 def rock_rows(packing, uniaxial, runs):
     p, u = packing.get("bpm", {}), uniaxial.get("bpm", {})
-    n, por = p.get("n_particles"), p.get("porosity_vessel")
+    n, por, inner = p.get("n_particles"), p.get("porosity_vessel"), p.get("porosity_interior")
     e, sd, nu = u.get("E_tangent_mean"), u.get("E_tangent_sd"), u.get("poisson_ratio")
     gen, uni = runs.get(("packing", "bpm")), runs.get(("uniaxial", "bpm"))
     return [
         row("BPM particles N", n, "34,773", "±7 %", within(n, 34773, 0.07), "{:.0f}"),
-        row("BPM porosity (vessel, %)", None if por is None else 100 * por, "14.3 %", "±0.3 %",
-            None if por is None else abs(100 * por - 14.3) <= 0.3, "{:.2f}"),
-        row("BPM porosity (interior, 5 mm in, %)",
-            None if p.get("porosity_interior") is None else 100 * p["porosity_interior"],
-            "14.3 %", "±0.3 %", None if p.get("porosity_interior") is None
-            else abs(100 * p["porosity_interior"] - 14.3) <= 0.3, "{:.2f}"),
+        *[row(f"BPM porosity ({where}, %)", None if v is None else 100 * v, "14.3 %", "±0.3 %",
+              None if v is None else abs(100 * v - 14.3) <= 0.3, "{:.2f}")
+          for where, v in (("vessel", por), ("interior, 5 mm in", inner))],
         row("BPM floaters (%)", None if not p else 100 * p.get("floater_fraction", 0), "–",
             "≤ 1 %", None if not p else p.get("floater_fraction", 1) <= 0.01, "{:.2f}"),
         row("E, tangent mean (GPa)", None if e is None else e / 1e9, "43.5", "±10 %",
