@@ -52,7 +52,7 @@ WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
 }
 }  // namespace
 
-BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
+BandLayout make_band_layout(Contacts& c, std::uint32_t n, bool octets_allowed) {
   BandLayout L;
   const std::uint32_t chunks = std::clamp<std::uint32_t>(n / kChunkParticles, 1, 64);
   L.chunk_begin.resize(chunks + 1);
@@ -90,13 +90,25 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
     const int far = c.j[k] - c.i[k] > kNearOffset;
     slot[k] = 16 * far + std::min(rank[far]++, 15u);
   }
-  // 2. interior contacts by (band, slot, i)
+  // 2. interior contacts by (band, slot, i), or (band, octet, slot, i) in
+  // the bands that octet groups fit; each band's contacts are one run here
+  L.band_octets.assign(bands, 0);
+  for (std::uint32_t k = 0; octets_allowed && k < interior;) {
+    const auto b = band_of[c.i[k]];
+    std::vector<std::size_t> band;
+    for (; k < interior && band_of[c.i[k]] == b; ++k) band.push_back(k);
+    L.band_octets[b] = octet_band_fits(c, slot, std::move(band), n);
+  }
   std::vector<std::size_t> order(interior);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const auto ba = band_of[c.i[a]], bb = band_of[c.i[b]];
-    return ba != bb ? ba < bb : slot[a] < slot[b];
+    if (ba != bb) return ba < bb;
+    if (L.band_octets[ba] && c.i[a] / kGroup != c.i[b] / kGroup) return c.i[a] < c.i[b];
+    return slot[a] < slot[b];
   });
+  std::vector<std::uint32_t> sorted_slot(interior);
+  for (std::uint32_t k = 0; k < interior; ++k) sorted_slot[k] = slot[order[k]];
   for (std::uint32_t k = interior; k < nc; ++k) order.push_back(k);
   reorder(c, order);
   // 3. bands, groups, seams
@@ -105,9 +117,15 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n) {
   std::partial_sum(L.band_begin.begin(), L.band_begin.end(), L.band_begin.begin());
   for (std::uint32_t b = 0; b < bands; ++b) {
     L.band_first_group.push_back(static_cast<std::uint32_t>(L.groups.size()));
+    L.band_first_octet.push_back(static_cast<std::uint32_t>(L.octets.size()));
     const std::uint32_t k0 = L.band_begin[b], nk = L.band_begin[b + 1] - k0;
+    if (L.band_octets[b]) {
+      append_octet_groups(c, sorted_slot, k0, nk, L.octets);
+      continue;
+    }
     for (std::uint32_t g = 0; g + kGroup <= nk; g += kGroup) L.groups.push_back(window_group(c, k0 + g, n));
   }
+  L.band_first_octet.push_back(static_cast<std::uint32_t>(L.octets.size()));
   L.seam_entries.assign(chunks, {});
   for (std::uint32_t k = interior; k < nc; ++k) {
     const auto s = static_cast<std::uint32_t>(L.seams.size());

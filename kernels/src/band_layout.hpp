@@ -8,6 +8,9 @@
 // first far contact (the next row up), and so on. Consecutive contacts of
 // one slot then read consecutive balls, on both sides, which lets the
 // kernel load them as windows (contact_staging.hpp) instead of gathers.
+// A band whose balls nearly all have contacts in the same slots (a lattice)
+// is stored by octet of balls, then slot, then i instead, and computed in
+// octet groups (octet_group.hpp).
 // Each block of contact forces is added to the balls' accumulators right
 // after it is computed (contact_scatter.hpp), in this contact order, which
 // depends on N and the contacts only, never on the thread count.
@@ -17,11 +20,15 @@
 
 #include "bpm/state.hpp"
 #include "contact_staging.hpp"
+#include "octet_group.hpp"
 
 namespace bpm::detail {
 
 inline constexpr std::uint32_t kBand = 256;            // balls per band
 inline constexpr std::uint32_t kChunkParticles = 4096;  // balls per chunk, about
+// Octet groups pay for their empty lanes; below this share of full lanes a
+// band keeps the window groups, which have none.
+inline constexpr double kOctetFill = 0.75;
 
 struct SeamEntry {
   std::uint32_t particle, seam;  // ball, index into seams
@@ -36,9 +43,23 @@ struct BandLayout {
   std::vector<WindowGroup> groups;              // the full groups of 8 of each band
   std::vector<std::uint32_t> seams;             // contact indices of the seams
   std::vector<std::vector<SeamEntry>> seam_entries;  // per chunk, by ball
+  std::vector<std::uint8_t> band_octets;          // per band: 1 if stored by octet
+  std::vector<std::uint32_t> band_first_octet;    // per band (+ end), into octets
+  std::vector<OctetGroup> octets;                 // the octet groups of those bands
 };
 
 // Reorders the contacts as described above and returns the bookkeeping.
-BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles);
+// Octet bands are used only when octets_allowed (the model's law 0 is the
+// linear law) and all the band's contacts use law 0.
+BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles, bool octets_allowed);
+
+// Octet layout (octet_layout.cpp). `band` lists one band's contacts in
+// (i, j) order and `slot` their slots. Whether they fill octet groups well
+// enough (kOctetFill) and every group's balls fit the windows:
+bool octet_band_fits(const Contacts& c, const std::vector<std::uint32_t>& slot,
+                     std::vector<std::size_t> band, std::uint32_t n_particles);
+// The octet groups of contacts [k0, k0 + nk), stored by (octet, slot, i).
+void append_octet_groups(const Contacts& c, const std::vector<std::uint32_t>& slot,
+                         std::uint32_t k0, std::uint32_t nk, std::vector<OctetGroup>& out);
 
 }  // namespace bpm::detail

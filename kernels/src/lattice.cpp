@@ -46,7 +46,11 @@ Model build_lattice(const LatticeParams& lp) {
   // Every pair touching (to round-off) is bonded.
   for (const auto& [i, j] : find_pairs(p, 1e-6 * r)) m.contacts.push(i, j, 0.0, 1, 0);
   assign_strips(m, lp.strip_depth);
-  spatial_sort(m);
+  // Row by row of the lattice: the step loop then finds the same contacts
+  // in the same slots for nearly every octet of balls (band_layout.hpp).
+  // Cells a row high hold one row each (the first centre sits r above the
+  // edge, 0.58 or 0.5 of a row) and at most one ball of it (row <= 2r).
+  spatial_sort(m, row);
   m.meta = {{"kind", lp.kind},
             {"width_m", lp.width},
             {"height_m", lp.height},

@@ -111,14 +111,14 @@ void update_contacts(Model& m, double skin) {
     if (old.bonded[a]) c.push(old.i[a], old.j[a], old.shear_force[a], 1, old.law[a]);
 }
 
-std::vector<std::uint32_t> spatial_sort(Model& m) {
+std::vector<std::uint32_t> spatial_sort(Model& m, double row_height) {
   auto& p = m.particles;
   const std::size_t n = p.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   if (n == 0) return order;
   // rows one mean diameter high: neighbours are then at most ~2 rows apart
-  const CellGrid grid(p, 2.0 * m.mean_radius());
+  const CellGrid grid(p, row_height > 0.0 ? row_height : 2.0 * m.mean_radius());
   std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) key[i] = grid.cell_of(p.x[i], p.y[i]);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {

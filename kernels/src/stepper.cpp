@@ -12,10 +12,14 @@
 // not gathers (contact_staging.hpp). Such a group is computed in registers,
 // the law instantiated for eight lanes (contact_group.hpp), and its forces
 // are added to per-ball accumulators through windows (contact_scatter.hpp).
-// The band is then advanced in one vector loop, which clears them.
+// Bands of a lattice are stored by octet of balls instead, whose i sides
+// are summed in registers (octet_group.hpp). The band is then advanced in
+// one vector loop, which clears the accumulators, and its boundary balls
+// after it, each from its own forces only.
 //
 // Determinism: each contact force is computed once and added in a fixed
-// order: a chunk's seams (by ball), then its contacts in storage order. The
+// order: a chunk's seams (by ball), then its contacts in the order of the
+// layout (storage order; an octet's i sums after its groups). The
 // chunk count depends on N only, so results do not depend on the number of
 // threads.
 #include "bpm/stepper.hpp"
@@ -31,6 +35,7 @@
 #include "contact_group.hpp"
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"
+#include "octet_group.hpp"
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -54,6 +59,9 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
     : m_(model), s_(settings), b_(std::move(boundaries)) {
   auto& p = m_.particles;
   if (b_.is_boundary.size() != p.size()) b_.is_boundary.assign(p.size(), 0);
+  // by ball, so that each band finds its boundary balls as one range
+  std::sort(b_.balls.begin(), b_.balls.end(),
+            [](const BoundaryBall& a, const BoundaryBall& b) { return a.index < b.index; });
   double r_min = kInf;
   for (double r : p.radius) r_min = std::min(r_min, r);
   skin_ = s_.skin > 0.0 ? s_.skin : 0.1 * (p.size() ? r_min : 1.0);
@@ -79,13 +87,13 @@ void Stepper::contacts_changed() { layout(); }
 void Stepper::layout() {
   const auto& p = m_.particles;
   auto& c = m_.contacts;
+  // Bands whose contacts all use one linear law take the vectorized paths.
+  const bool law0_linear = std::holds_alternative<LinearBondedLaw>(m_.laws[0]);
   layout_ = std::make_unique<detail::BandLayout>(
-      detail::make_band_layout(c, static_cast<std::uint32_t>(p.size())));
+      detail::make_band_layout(c, static_cast<std::uint32_t>(p.size()), law0_linear));
   const auto& L = *layout_;
   const std::size_t chunks = L.chunk_begin.size() - 1;
   seam_force_.assign(4 * L.seams.size(), 0.0);
-  // Bands whose contacts all use one linear law take the vectorized path.
-  const bool law0_linear = std::holds_alternative<LinearBondedLaw>(m_.laws[0]);
   band_linear_.assign(L.band_begin.size() - 1, 0);
   for (std::size_t b = 0; b + 1 < L.band_begin.size(); ++b) {
     bool linear = law0_linear;
@@ -99,6 +107,14 @@ void Stepper::layout() {
   double* base = acc_storage_.data();
   while (reinterpret_cast<std::uintptr_t>(base) % 64 != 0) ++base;
   acc_ = {base, base + stride, base + 2 * stride};
+  band_boundary_begin_.assign(1, 0);
+  for (std::size_t ch = 0; ch < chunks; ++ch)
+    for (std::uint32_t b = L.chunk_begin[ch]; b < L.chunk_begin[ch + 1]; b += detail::kBand) {
+      const std::uint32_t e = std::min(L.chunk_begin[ch + 1], b + detail::kBand);
+      auto k = band_boundary_begin_.back();
+      while (k < b_.balls.size() && b_.balls[k].index < e) ++k;
+      band_boundary_begin_.push_back(k);
+    }
   chunk_contact_force_.assign(chunks, 0.0);
   chunk_contact_count_.assign(chunks, 0);
   held_.clear();
@@ -108,8 +124,7 @@ void Stepper::layout() {
 
 void Stepper::step() {
   update_neighbours();
-  compute_forces_and_advance_interior();
-  apply_boundaries_and_advance();
+  compute_forces_and_advance();
   time_ += s_.dt;
   ++steps_;
   if (steps_ % s_.check_every == 0) check_health();
@@ -119,8 +134,10 @@ void Stepper::update_neighbours() {
   constexpr int kEvery = 10;
   if (steps_ % kEvery != 0) return;
   const auto& p = m_.particles;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const long n = static_cast<long>(p.size());
+  double worst = 0.0;  // a maximum: the same for any thread count
+#pragma omp parallel for reduction(max : worst) schedule(static) if (n > 4096)
+  for (long i = 0; i < n; ++i) {
     const double dx = p.x[i] - x_ref_[i], dy = p.y[i] - y_ref_[i];
     worst = std::max(worst, dx * dx + dy * dy);
   }
@@ -184,7 +201,7 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
 
 // Central differences for balls [b, e) with their accumulated forces, which
 // are stored as the balls' resultants and cleared for the next step.
-// Boundary balls keep their state (apply_boundaries_and_advance moves
+// Boundary balls keep their state (advance_boundary_balls moves
 // them). Written with selects instead of branches, and with the damping
 // decided outside the loop, so that it compiles to plain vector code.
 template <bool kDamped>
@@ -216,7 +233,7 @@ static void advance_band(Particles& p, std::uint32_t b, std::uint32_t e, detail:
   }
 }
 
-void Stepper::compute_forces_and_advance_interior() {
+void Stepper::compute_forces_and_advance() {
   auto& p = m_.particles;
   auto& c = m_.contacts;
   const auto& L = *layout_;
@@ -268,13 +285,21 @@ void Stepper::compute_forces_and_advance_interior() {
         const std::uint32_t k0 = L.band_begin[band], nk = L.band_begin[band + 1] - k0;
         // Every contact of a ball in [b, e) has i <= ball, so after this
         // band's contacts the band's forces are complete.
-        force_sum += band_forces(kernel, balls, band_linear_[band] ? linear_law : nullptr, ci,
-                                 L.groups.data() + L.band_first_group[band], k0, nk, acc, measure);
+        if (L.band_octets[band])  // all of law 0, the linear law (band_layout.cpp)
+          force_sum += detail::octet_band_forces(*linear_law, kernel, balls,
+                                                 L.octets.data() + L.band_first_octet[band],
+                                                 L.octets.data() + L.band_first_octet[band + 1],
+                                                 acc, measure);
+        else
+          force_sum += band_forces(kernel, balls, band_linear_[band] ? linear_law : nullptr, ci,
+                                   L.groups.data() + L.band_first_group[band], k0, nk, acc,
+                                   measure);
         force_count += nk;
         if (alpha > 0.0)
           advance_band<true>(p, b, e, acc, boundary, alpha, dt);
         else
           advance_band<false>(p, b, e, acc, boundary, alpha, dt);
+        advance_boundary_balls(band_boundary_begin_[band], band_boundary_begin_[band + 1]);
       }
       chunk_contact_force_[ch] = force_sum;
       chunk_contact_count_[ch] = force_count;
@@ -289,11 +314,16 @@ static double advance_damped(double v, double force, double inv_m, double c, dou
   return ((1.0 - a) * v + force * inv_m * dt) / (1.0 + a);
 }
 
-void Stepper::apply_boundaries_and_advance() {
+// Boundary balls [begin, end) of b_.balls: loads, dashpots, prescribed and
+// fixed velocities, then central differences. Each reads only its own ball,
+// whose forces are complete once its band is computed, so the sweep calls
+// it band by band while the band is in cache.
+void Stepper::advance_boundary_balls(std::size_t begin, std::size_t end) {
   auto& p = m_.particles;
   const double dt = s_.dt, alpha = s_.local_damping;
   const double t_force = time_, t_velocity = time_ + 0.5 * dt;
-  for (const auto& b : b_.balls) {
+  for (std::size_t k = begin; k < end; ++k) {
+    const BoundaryBall& b = b_.balls[k];
     const auto q = b.index;
     double fx = p.fx[q] + b.load_x;
     double fy = p.fy[q] + b.load_y;

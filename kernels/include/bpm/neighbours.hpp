@@ -18,6 +18,8 @@ void update_contacts(Model& m, double skin);
 
 // Re-order particles along a cell grid, row by row, so that neighbours are
 // close in memory, and re-map contacts. Returns the permutation applied.
-std::vector<std::uint32_t> spatial_sort(Model& m);
+// The rows are row_height (m) high; 0 means one mean diameter. A lattice
+// passes its row spacing, so that each of its rows is one row of the sort.
+std::vector<std::uint32_t> spatial_sort(Model& m, double row_height = 0.0);
 
 }  // namespace bpm

@@ -7,9 +7,9 @@
 //   2. forces      - contact forces from the laws, summed per ball;
 //   3. boundaries  - loads, dashpots, prescribed and fixed velocities;
 //   4. integrate   - v(t+dt/2) = v(t-dt/2) + F dt / m,  x(t+dt) = x(t) + v dt.
-// Steps 2 and 4 are fused for interior balls and swept in bands of
-// particles, so the data of a band stays in cache between them; this gives
-// the same result as doing them one after the other (see stepper.cpp).
+// Steps 2 to 4 are fused and swept in bands of particles, so the data of a
+// band stays in cache between them; this gives the same result as doing
+// them one after the other (see stepper.cpp).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -68,8 +68,8 @@ class Stepper {
 
  private:
   void update_neighbours();
-  void compute_forces_and_advance_interior();
-  void apply_boundaries_and_advance();
+  void compute_forces_and_advance();
+  void advance_boundary_balls(std::size_t begin, std::size_t end);
   void check_health();
   void layout();  // chunks, seams and rings after a contact update
 
@@ -93,6 +93,8 @@ class Stepper {
   // statistics of the last step, for static runs (sums per chunk)
   bool measure_ = false;
   mutable std::vector<std::uint8_t> held_;  // balls with a held x or y (built on first use)
+  // Per band (+ end), its first boundary ball in b_.balls (sorted by ball).
+  std::vector<std::size_t> band_boundary_begin_;
   std::vector<double> chunk_contact_force_;
   std::vector<std::uint32_t> chunk_contact_count_;
 };
