@@ -20,7 +20,9 @@ namespace bpm {
 
 enum Dof : std::uint8_t { kDofX = 1, kDofY = 2, kDofRot = 4 };
 
-using History = std::function<double(double)>;  // value at time t (s)
+// Value at time t (s). The step calls it from its threads (each band's
+// boundary balls move inside the sweep), so it must not change any state.
+using History = std::function<double(double)>;
 
 struct Absorbing {
   int normal_axis;  // 0: strip normal along x (side strip), 1: along y (top/bottom)
