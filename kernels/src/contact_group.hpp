@@ -64,15 +64,34 @@ namespace bpm::detail {
 #endif
 }
 
-// The forces of the windowed group w of contacts [k, k + 8), whose
+// q[idx[l]] for the eight lanes: a hardware gather, for a group whose balls
+// are too spread out for windows (still far cheaper than eight contacts one
+// by one through the law table).
+[[gnu::always_inline]] inline Lanes gather_load(const double* q, const std::uint32_t* idx) {
+#if defined(__AVX512F__)
+  const __m256i at = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
+  return _mm512_i32gather_pd(at, q, 8);
+#else
+  Lanes v;
+  for (int l = 0; l < kLanes; ++l) v[l] = q[idx[l]];
+  return v;
+#endif
+}
+
+[[gnu::always_inline]] inline BallStateT<Lanes> gather_balls(const BallArrays& balls,
+                                                             const std::uint32_t* idx) {
+  return {gather_load(balls.q[0], idx), gather_load(balls.q[1], idx),
+          gather_load(balls.q[2], idx), gather_load(balls.q[3], idx),
+          gather_load(balls.q[4], idx), gather_load(balls.q[5], idx)};
+}
+
+// The forces of contacts [k, k + 8) between the balls a and b, whose
 // history is updated in place.
 [[gnu::always_inline]] inline PairForceT<Lanes> linear_group_forces(const LinearBondedLaw& law,
                                                                    const ContactKernel& kernel,
-                                                                   const BallArrays& balls,
-                                                                   const WindowGroup& w,
+                                                                   const BallStateT<Lanes>& a,
+                                                                   const BallStateT<Lanes>& b,
                                                                    std::size_t k) {
-  const auto a = window_balls(balls, w.i_base, w.di);
-  const auto b = window_balls(balls, w.j_base, w.dj);
   Lanes shear;
   std::memcpy(&shear, kernel.shear + k, sizeof shear);
   LaneMask bonded = load_flags(kernel.bonded + k);
@@ -80,6 +99,26 @@ namespace bpm::detail {
   std::memcpy(kernel.shear + k, &shear, sizeof shear);
   store_flags(kernel.bonded + k, bonded);
   return f;
+}
+
+// The windowed group w of contacts [k, k + 8).
+[[gnu::always_inline]] inline PairForceT<Lanes> linear_group_forces(const LinearBondedLaw& law,
+                                                                   const ContactKernel& kernel,
+                                                                   const BallArrays& balls,
+                                                                   const WindowGroup& w,
+                                                                   std::size_t k) {
+  return linear_group_forces(law, kernel, window_balls(balls, w.i_base, w.di),
+                             window_balls(balls, w.j_base, w.dj), k);
+}
+
+// Contacts [k, k + 8) of balls ci[k + l] and cj[k + l], gathered.
+[[gnu::always_inline]] inline PairForceT<Lanes> gathered_group_forces(const LinearBondedLaw& law,
+                                                                     const ContactKernel& kernel,
+                                                                     const BallArrays& balls,
+                                                                     const std::uint32_t* ci,
+                                                                     std::size_t k) {
+  return linear_group_forces(law, kernel, gather_balls(balls, ci + k),
+                             gather_balls(balls, kernel.cj + k), k);
 }
 
 // The sum of |contact force| (N) over the group's eight contacts, lane by lane.

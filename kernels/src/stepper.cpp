@@ -148,11 +148,23 @@ void Stepper::update_neighbours() {
   }
 }
 
+// sum + |F| of the first count lanes, one after the other. Not inlined:
+// the gathered and the one-by-one paths then round it alike.
+[[gnu::noinline]] static double add_magnitudes(double sum, const detail::PairForceT<Lanes>& f,
+                                               int count) {
+  for (int l = 0; l < count; ++l)  // sqrt, not hypot: forces are far from overflow
+    sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
+  return sum;
+}
+
 // The contacts [k0, k0 + nk) of one band, group by group: their forces,
-// added to the accumulators as each group is done. Windowed groups of a
-// linear band are computed eight at a time in registers (contact_group.hpp);
-// the others contact by contact through the law table. Returns the sum of
-// |contact force| (N) when measure is set.
+// added to the accumulators as each group is done. Full groups of a linear
+// band are computed eight at a time in registers (contact_group.hpp), their
+// balls loaded as windows or, when too spread out, gathered; the rest (a
+// band's last few contacts, bands with joint contacts) contact by contact
+// through the law table. The eight-lane law rounds like the one-contact law,
+// so the path taken changes no bit. Returns the sum of |contact force| (N)
+// when measure is set.
 static double band_forces(const detail::ContactKernel& kernel, const detail::BallArrays& balls,
                           const LinearBondedLaw* linear, const std::uint32_t* ci,
                           const detail::WindowGroup* groups, std::uint32_t k0, std::uint32_t nk,
@@ -185,6 +197,12 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
       }
       continue;
     }
+    if (linear && g + kGroup <= nk) {  // eight, too spread out for windows
+      const auto f = gathered_group_forces(*linear, kernel, balls, ci, k);
+      add_forces(f, w, ci + k, kernel.cj + k, kGroup, acc);
+      if (measure) force_sum = add_magnitudes(force_sum, f, kGroup);
+      continue;
+    }
     // contact by contact through the law table
     const int count = static_cast<int>(std::min(kGroup, nk - g));
     PairForceT<Lanes> f{};
@@ -193,8 +211,7 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
       f.fx[l] = pf.fx; f.fy[l] = pf.fy; f.mi[l] = pf.mi; f.mj[l] = pf.mj;
     }
     add_forces(f, w, ci + k, kernel.cj + k, count, acc);
-    if (measure)  // sqrt, not hypot: forces are far from overflow
-      for (int l = 0; l < count; ++l) force_sum += std::sqrt(f.fx[l] * f.fx[l] + f.fy[l] * f.fy[l]);
+    if (measure) force_sum = add_magnitudes(force_sum, f, count);
   }
   return force_sum;
 }
