@@ -1,6 +1,7 @@
 #include "band_layout.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 
 namespace bpm::detail {
@@ -16,27 +17,10 @@ void reorder(Contacts& c, const std::vector<std::size_t>& order) {
   c = std::move(sorted);
 }
 
-// Where the eight balls idx[0..8) of one side land in an 8-aligned window.
-ScatterWindow scatter_window(const std::uint32_t* idx) {
-  ScatterWindow w;
-  const std::uint32_t lo = *std::min_element(idx, idx + kGroup);
-  w.base = lo - lo % 8;
-  std::fill(std::begin(w.lane), std::end(w.lane), kGroup);
-  std::uint16_t mask = 0;
-  for (std::uint32_t l = 0; l < kGroup; ++l) {
-    const std::uint32_t slot = idx[l] - w.base;
-    if (slot >= kWindow || w.lane[slot] != kGroup) return w;  // too spread, or a shared ball
-    w.lane[slot] = static_cast<std::uint8_t>(l);
-    mask |= static_cast<std::uint16_t>(1u << slot);
-  }
-  w.mask = mask;
-  return w;
-}
-
 WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
   WindowGroup g;
-  g.i_out = scatter_window(c.i.data() + k0);
-  g.j_out = scatter_window(c.j.data() + k0);
+  g.i_out = scatter_window(c.i.data() + k0, 0xFF);
+  g.j_out = scatter_window(c.j.data() + k0, 0xFF);
   auto [i_lo, i_hi] = std::minmax_element(c.i.begin() + k0, c.i.begin() + k0 + kGroup);
   auto [j_lo, j_hi] = std::minmax_element(c.j.begin() + k0, c.j.begin() + k0 + kGroup);
   const bool fits = *i_hi - *i_lo < kWindow && *j_hi - *j_lo < kWindow &&
@@ -51,6 +35,24 @@ WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
   return g;
 }
 }  // namespace
+
+ScatterWindow scatter_window(const std::uint32_t* ball, std::uint8_t lanes) {
+  ScatterWindow w;
+  const int count = std::popcount(lanes);
+  const std::uint32_t lo = *std::min_element(ball, ball + count);
+  w.base = lo - lo % 8;
+  std::fill(std::begin(w.lane), std::end(w.lane), kGroup);
+  std::uint16_t mask = 0;
+  for (int l = 0, r = 0; l < kLanes; ++l) {
+    if (!((lanes >> l) & 1)) continue;
+    const std::uint32_t slot = ball[r++] - w.base;
+    if (slot >= kWindow || w.lane[slot] != kGroup) return w;  // too spread, or a shared ball
+    w.lane[slot] = static_cast<std::uint8_t>(l);
+    mask |= static_cast<std::uint16_t>(1u << slot);
+  }
+  w.mask = mask;
+  return w;
+}
 
 BandLayout make_band_layout(Contacts& c, std::uint32_t n, bool octets_allowed) {
   BandLayout L;

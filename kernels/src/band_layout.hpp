@@ -53,6 +53,12 @@ struct BandLayout {
 // linear law) and all the band's contacts use law 0.
 BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles, bool octets_allowed);
 
+// Where the balls of one side of a group land in a window starting at a
+// multiple of 8 (contact_staging.hpp): ball[r] is the ball of the r-th lane
+// set in `lanes` (0xFF: all eight). Mask 0 when they are too spread out or
+// two share a ball.
+ScatterWindow scatter_window(const std::uint32_t* ball, std::uint8_t lanes);
+
 // Octet layout (octet_layout.cpp). `band` lists one band's contacts in
 // (i, j) order and `slot` their slots. Whether they fill octet groups well
 // enough (kOctetFill) and every group's balls fit the windows:

@@ -23,24 +23,6 @@ void for_each_run(const Contacts& c, const std::vector<std::uint32_t>& slot,
   }
 }
 
-// The j side's scatter window over the lanes of `lanes`; j[r] is the ball
-// of the r-th set lane. Mask 0 when they do not fit one or share a ball.
-ScatterWindow j_window(const std::uint32_t* j, int count, std::uint8_t lanes) {
-  ScatterWindow w;
-  const std::uint32_t lo = *std::min_element(j, j + count);
-  w.base = lo - lo % 8;
-  std::fill(std::begin(w.lane), std::end(w.lane), kGroup);
-  std::uint16_t mask = 0;
-  for (int l = 0, r = 0; l < kLanes; ++l) {
-    if (!((lanes >> l) & 1)) continue;
-    const std::uint32_t slot = j[r++] - w.base;
-    if (slot >= kWindow || w.lane[slot] != kGroup) return w;
-    w.lane[slot] = static_cast<std::uint8_t>(l);
-    mask |= static_cast<std::uint16_t>(1u << slot);
-  }
-  w.mask = mask;
-  return w;
-}
 }  // namespace
 
 bool octet_band_fits(const Contacts& c, const std::vector<std::uint32_t>& slot,
@@ -84,7 +66,7 @@ void append_octet_groups(const Contacts& c, const std::vector<std::uint32_t>& sl
       g.lanes |= static_cast<std::uint8_t>(1u << lane);
       g.dj[lane] = static_cast<std::uint8_t>(c.j[g.k + r] - g.j_base);
     }
-    g.j_out = j_window(c.j.data() + g.k, g.count, g.lanes);
+    g.j_out = scatter_window(c.j.data() + g.k, g.lanes);
     if (out.size() > first && out.back().ball0 != g.ball0) out.back().last = 1;
     out.push_back(g);
   });
