@@ -130,7 +130,7 @@ json incremental_json(const std::vector<ProbePoint>& joint, const std::vector<Pr
                      {"K_inc_Pa_per_m", k}, {"K_inc_half_ratio_Pa_per_m", k_half},
                      {"noise_change", k > 0.0 ? k_half / k - 1.0 : 0.0},
                      {"intact_step_m", pi.gauge_minus - pi.gauge_plus},
-                     {"steps", pj.steps + pi.steps}});
+                     {"steps", pj.steps + pi.steps}, {"block_balls", pj.balls}});
       const std::string tag = stress_tag(pj.stress);
       metrics.push_back({{"name", "K_inc_" + tag}, {"value", k}, {"unit", "Pa/m"}});
       metrics.push_back({{"name", "K_inc_noise_change_" + tag},
@@ -196,7 +196,8 @@ json closure_report(const std::vector<CompressionPoint>& joint,
   metrics.push_back({{"name", "closure_gauge_max"}, {"value", gauge.back()}, {"unit", "m"}});
   metrics.push_back({{"name", "compression_points"}, {"value", n}, {"unit", "1"}});
   json report = {{"points", points},
-                 {"gauge", {{"half_length_m", p.gauge_half_length}, {"band_half_width_m", p.gauge_band}}}};
+                 {"gauge", {{"half_length_m", p.gauge_half_length}, {"band_half_width_m", p.gauge_band}}},
+                 {"probe_half_height_m", p.probe_half_height}};
   if (n >= 3) {
     const auto b = fit_bandis(stress, gauge);
     report["bandis"] = {{"K_ni_Pa_per_m", b.K_ni}, {"V_m_m", b.V_m},

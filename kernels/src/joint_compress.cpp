@@ -17,7 +17,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
                           "equilibrium_ratio", "required_equilibrium_ratio",
                           "max_steps_per_increment", "damping", "gauge_half_length_m",
                           "gauge_band_half_width_m", "probe_stress_Pa",
-                          "probe_equilibrium_ratio"},
+                          "probe_equilibrium_ratio", "probe_half_height_m"},
                       "joint compression");
   JointCompressParams p;
   const double lo = require_positive(j, "stress_min_Pa", 1e10);
@@ -44,6 +44,9 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   // the probe must stay on the unloading side of the smallest required stress
   p.probe_stress = require_positive(j, "probe_stress_Pa", 0.5 * lo);
   p.probe_ratio = require_number(j, "probe_equilibrium_ratio", 1e-10, p.required_ratio);
+  // the block must hold the gauge with room for the edge layers' disturbance
+  if (j.contains("probe_half_height_m") && j.at("probe_half_height_m") != 0)
+    p.probe_half_height = require_number(j, "probe_half_height_m", 2.0 * p.gauge_half_length, 100.0);
   return p;
 }
 
@@ -61,14 +64,14 @@ double mean_y(const Model& m, const std::vector<std::uint32_t>& balls) {
   return s / static_cast<double>(balls.size());
 }
 
-// Upper gauge band's mean height minus the lower's; 0 without a gauge.
+}  // namespace
+
 double gauge_length(const Model& m) {
   if (!m.groups.has("gauge_upper") || !m.groups.has("gauge_lower")) return 0.0;
   return mean_y(m, m.members("gauge_upper")) - mean_y(m, m.members("gauge_lower"));
 }
 
-// N: the force a stress puts on one ball column, sigma 2 r_mean t: the scale
-// of the equilibrium measure under load (RelaxSettings::reference_force).
+// the scale of the equilibrium measure under load (RelaxSettings::reference_force)
 double load_per_ball(const Model& m, double stress) {
   return stress * 2.0 * m.mean_radius() * kThickness;
 }
@@ -86,8 +89,6 @@ std::vector<BoundaryCondition> compression_boundaries(const Model& m, double str
   left.fixed = right.fixed = kDofX;
   return {bottom, top, left, right};
 }
-
-}  // namespace
 
 json joint_contact_map(const Model& m) {
   const auto& p = m.particles;
@@ -164,34 +165,6 @@ void add_gauge_bands(Model& m, double joint_y, const JointCompressParams& p) {
     throw InputError("the gauge bands at +-" + std::to_string(p.gauge_half_length) +
                      " m from the joint hold no ball: 'gauge_band_half_width_m' = " +
                      std::to_string(p.gauge_band) + " is too thin or the specimen too short");
-}
-
-ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p) {
-  ProbePoint out;
-  out.stress = stress;
-  out.delta = p.probe_stress;
-  for (const double sign : {1.0, -1.0}) {
-    Model probe = m;  // the saved state stays as it is for the wave runs
-    const double s = stress + sign * p.probe_stress;
-    Stepper stepper(probe, static_step_settings(p.relax.damping),
-                    build_boundaries(probe, compression_boundaries(probe, s)));
-    RelaxSettings settings = p.relax;
-    settings.reference_force = load_per_ball(probe, p.probe_stress);  // the step's own load
-    double* gauge[2] = {sign > 0 ? &out.gauge_plus : &out.gauge_minus,
-                        sign > 0 ? &out.gauge_plus_half : &out.gauge_minus_half};
-    for (int half = 0; half < 2; ++half) {  // the probe ratio, then half of it
-      settings.ratio = half ? 0.5 * p.probe_ratio : p.probe_ratio;
-      const auto r = relax(stepper, settings, "probe " + std::to_string(s / 1e6) + " MPa");
-      if (!r.converged)
-        throw SimulationError("incremental probe at " + std::to_string(s / 1e6) +
-                              " MPa did not reach the force ratio " +
-                              std::to_string(settings.ratio) + " in " + std::to_string(r.steps) +
-                              " steps (" + std::to_string(r.ratio) + ")");
-      *gauge[half] = gauge_length(probe);
-      out.steps += r.steps;
-    }
-  }
-  return out;
 }
 
 json joint_law_curve(const JointBilinearLaw& law, double r_min) {

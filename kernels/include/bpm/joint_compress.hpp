@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bpm/boundary.hpp"
 #include "bpm/model.hpp"
 #include "bpm/relax.hpp"
 
@@ -43,6 +44,9 @@ struct JointCompressParams {
   // the incremental probe: +-probe_stress (Pa) around each required state,
   // relaxed to probe_ratio, then to probe_ratio / 2 for the noise check
   double probe_stress = 2e5, probe_ratio = 1e-6;
+  // m, 0 for the whole specimen: the probe runs on the block of balls within
+  // it of the joint plane, bottom held and top loaded (joint_probe.cpp)
+  double probe_half_height = 0.0;
   bool is_required(double stress) const;
   // schedule: n_increments stresses spaced geometrically from stress_min to
   // stress_max (denser at low stress), merged with the required stresses
@@ -65,6 +69,7 @@ struct ProbePoint {
   double gauge_plus = 0.0, gauge_minus = 0.0;   // m, at probe_ratio
   double gauge_plus_half = 0.0, gauge_minus_half = 0.0;  // m, at probe_ratio / 2
   long steps = 0;
+  std::size_t balls = 0;  // in the probed block (probe_block)
 };
 
 using IncrementHook = std::function<void(const Model&, const CompressionPoint&)>;
@@ -75,6 +80,17 @@ void add_gauge_bands(Model& m, double joint_y, const JointCompressParams& p);
 
 // Probes a relaxed state (a copy of `m` is loaded; `m` is not changed).
 ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p);
+// The block of `m` within `half_height` of `joint_y` (m), its edge layers the
+// new "top" and "bottom" strips; `m` itself if the block would be all of it.
+Model probe_block(const Model& m, double joint_y, double half_height);
+
+// The loading of the compression: bottom strip held, `stress` (Pa) down on
+// the top strip, side strips held horizontally.
+std::vector<BoundaryCondition> compression_boundaries(const Model& m, double stress);
+// N: sigma 2 r_mean t, the load a stress puts on one ball column.
+double load_per_ball(const Model& m, double stress);
+// m: upper gauge band's mean height minus the lower's; 0 without a gauge.
+double gauge_length(const Model& m);
 
 // Loads the model through the schedule; calls `hook` after every increment.
 std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParams& p,
