@@ -115,7 +115,7 @@ joint:
                 max_steps_per_increment: 200000, damping: 0.7,
                 gauge_half_length_m: 0.01, gauge_band_half_width_m: 1.0e-3,
                 probe_stress_Pa: 2.0e+5, probe_equilibrium_ratio: 1.0e-5,
-                probe_half_height_m: 0.05}
+                probe_depth_m: 0.135}
   stresses_Pa: [1.0e+6, 5.0e+6, 1.75e+7, 2.5e+7, 8.0e+7, 1.2e+8]
   frequency_Hz: 15000
   # Fig. 21b: K_T and K_R against frequency, over K_inc (docs/joint_static.md)

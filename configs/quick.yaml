@@ -31,7 +31,7 @@ joint:
   cut: {height_fraction: 0.5}  # the paper's 0.82 leaves too little above the joint here
   compression: {stress_min_Pa: 1.0e+6, stress_max_Pa: 2.5e+7, n_increments: 4,
                 equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7,
-                probe_half_height_m: 0.03}
+                probe_depth_m: 0.03}
   stresses_Pa: [5.0e+6, 2.5e+7]
   frequency_Hz: 60000
   frequency_series: {stresses_Pa: [2.5e+7], frequencies_Hz: [60000, 120000]}

@@ -197,7 +197,7 @@ json closure_report(const std::vector<CompressionPoint>& joint,
   metrics.push_back({{"name", "compression_points"}, {"value", n}, {"unit", "1"}});
   json report = {{"points", points},
                  {"gauge", {{"half_length_m", p.gauge_half_length}, {"band_half_width_m", p.gauge_band}}},
-                 {"probe_half_height_m", p.probe_half_height}};
+                 {"probe_depth_m", p.probe_depth}};
   if (n >= 3) {
     const auto b = fit_bandis(stress, gauge);
     report["bandis"] = {{"K_ni_Pa_per_m", b.K_ni}, {"V_m_m", b.V_m},

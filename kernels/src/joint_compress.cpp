@@ -17,7 +17,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
                           "equilibrium_ratio", "required_equilibrium_ratio",
                           "max_steps_per_increment", "damping", "gauge_half_length_m",
                           "gauge_band_half_width_m", "probe_stress_Pa",
-                          "probe_equilibrium_ratio", "probe_half_height_m"},
+                          "probe_equilibrium_ratio", "probe_depth_m"},
                       "joint compression");
   JointCompressParams p;
   const double lo = require_positive(j, "stress_min_Pa", 1e10);
@@ -44,9 +44,9 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   // the probe must stay on the unloading side of the smallest required stress
   p.probe_stress = require_positive(j, "probe_stress_Pa", 0.5 * lo);
   p.probe_ratio = require_number(j, "probe_equilibrium_ratio", 1e-10, p.required_ratio);
-  // the block must hold the gauge with room for the edge layers' disturbance
-  if (j.contains("probe_half_height_m") && j.at("probe_half_height_m") != 0)
-    p.probe_half_height = require_number(j, "probe_half_height_m", 2.0 * p.gauge_half_length, 100.0);
+  // the cut must lie below the gauge's lower band, with room to spare
+  if (j.contains("probe_depth_m") && j.at("probe_depth_m") != 0)
+    p.probe_depth = require_number(j, "probe_depth_m", 2.0 * p.gauge_half_length, 100.0);
   return p;
 }
 

@@ -1,20 +1,20 @@
 // The incremental probe of a relaxed state: K_inc at the state
 // (docs/joint_static.md#incremental-stiffness-k_inc).
 //
-// The probe reads only the gauge across the joint, so it may run on a block
-// of the specimen around the joint instead of the whole of it: the balls
-// within probe_half_height of the joint plane, the contacts among them, and
-// their contact forces and bond states as they are. The layers that lost
-// contacts at the block's edges become its strips: the bottom one is held,
-// the top one carries the stress as ball forces, as the whole specimen's do.
-// That replaces the force chains which crossed the cut by a uniform load of
-// the same mean, a disturbance of a few ball diameters (the chains' length
-// scale) that the block first relaxes away at the state's own stress; the
-// gauge, 10 mm from the joint, sits 40 mm inside the edges of a 50 mm block.
+// The probe reads only the gauge across the joint, so it runs on the part of
+// the specimen above a cut probe_depth below the joint plane: the balls above
+// it with their contacts, contact forces and bond states as they are. The
+// layer that lost contacts at the cut becomes the new bottom strip and is
+// held where it is, so the block is in the state's equilibrium exactly (the
+// held balls take whatever reaction they need) and nothing above the cut,
+// the loaded top included, is changed. What the cut changes is the support of
+// the probe's increment: a held base under probe_depth of rock instead of the
+// rest of the column, a difference that decays with the distance from the
+// joint over about the specimen's width (Saint-Venant).
 // The gain is speed: a static relaxation takes a number of passes of the
 // slowest standing wave, whose period grows with the height, and each step
-// costs in proportion to the balls, so the 0.1 m block of the 0.8 m
-// specimen relaxes about 60 times faster.
+// costs in proportion to the balls: the 0.8 m specimen, cut 0.1 m below its
+// joint at 0.66 m, keeps 0.24 m.
 #include <algorithm>
 #include <cmath>
 
@@ -45,25 +45,20 @@ RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio, dou
 
 }  // namespace
 
-Model probe_block(const Model& m, double joint_y, double half_height) {
+Model probe_block(const Model& m, double joint_y, double depth) {
   const auto& p = m.particles;
-  const Box box = bounding_box(p);
-  if (half_height <= 0.0 || (joint_y - half_height <= box.ymin && joint_y + half_height >= box.ymax))
-    return m;
+  if (depth <= 0.0 || joint_y - depth <= bounding_box(p).ymin) return m;
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   std::vector<char> keep(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) keep[i] = std::abs(p.y[i] - joint_y) <= half_height;
+  for (std::size_t i = 0; i < p.size(); ++i) keep[i] = p.y[i] >= joint_y - depth;
   Model block = m;
   remove_particles(block, keep);
-  // a ball that lost a contact lies within 2 r_max of the cut: the strips are those layers
+  // a ball that lost a contact lies within 2 r_max of the cut: that layer is the strip
   auto& q = block.particles;
-  const GroupMask top = block.groups.add("top"), bottom = block.groups.add("bottom");
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    q.groups[i] &= ~(top | bottom);
-    if (q.y[i] > joint_y + half_height - 2.0 * r_max) q.groups[i] |= top;
-    if (q.y[i] < joint_y - half_height + 2.0 * r_max) q.groups[i] |= bottom;
-  }
+  const GroupMask bottom = block.groups.add("bottom");
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.y[i] < joint_y - depth + 2.0 * r_max) q.groups[i] |= bottom;
   return block;
 }
 
@@ -72,15 +67,9 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
   out.stress = stress;
   out.delta = p.probe_stress;
   const double joint_y = 0.5 * (mean_height(m, "gauge_upper") + mean_height(m, "gauge_lower"));
-  Model block = probe_block(m, joint_y, p.probe_half_height);
+  const Model block = probe_block(m, joint_y, p.probe_depth);
   RelaxSettings settings = p.relax;
   settings.reference_force = load_per_ball(block, p.probe_stress);  // the step's own load
-  if (block.particles.size() != m.particles.size()) {  // the block's edges, relaxed at the state
-    Stepper settle(block, static_step_settings(p.relax.damping),
-                   build_boundaries(block, compression_boundaries(block, stress)));
-    out.steps += relax_to(settle, settings, p.probe_ratio, stress).steps;
-    block.particles.restore_physical_inertia();
-  }
   for (const double sign : {1.0, -1.0}) {
     Model probe = block;  // the relaxed block stays as it is for the other sign
     const double s = stress + sign * p.probe_stress;

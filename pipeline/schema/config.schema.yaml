@@ -531,7 +531,7 @@ properties:
           gauge_band_half_width_m: 0.001
           probe_stress_Pa: 200000.0
           probe_equilibrium_ratio: 1.0e-05
-          probe_half_height_m: 0.05
+          probe_depth_m: 0.0
         additionalProperties: false
         properties:
           stress_min_Pa:
@@ -623,16 +623,17 @@ properties:
             minimum: 1.0e-10
             maximum: 0.1
             default: 1.0e-05
-          probe_half_height_m:
+          probe_depth_m:
             description: >
-              The probes run on the block of balls within this distance of the joint plane,
-              bottom layer held, top layer loaded (docs/joint_static.md, "The probe block");
-              0 probes the whole specimen. At least twice gauge_half_length_m.
+              The probes run on the part of the specimen above a cut this far below the joint
+              plane, held at the cut (docs/joint_static.md, "The probe block"); 0 probes the
+              whole specimen. The cut's effect on K_inc decays as exp(-4 depth / width):
+              1.5 widths leave about 0.1 %. At least twice gauge_half_length_m.
             unit: m
             type: number
             minimum: 0
             maximum: 100
-            default: 0.05
+            default: 0.0
           required_Pa:
             description: Stresses always in the schedule (the wave stresses are added).
             unit: Pa

@@ -44,9 +44,9 @@ struct JointCompressParams {
   // the incremental probe: +-probe_stress (Pa) around each required state,
   // relaxed to probe_ratio, then to probe_ratio / 2 for the noise check
   double probe_stress = 2e5, probe_ratio = 1e-6;
-  // m, 0 for the whole specimen: the probe runs on the block of balls within
-  // it of the joint plane, bottom held and top loaded (joint_probe.cpp)
-  double probe_half_height = 0.0;
+  // m, 0 for the whole specimen: the probe runs on the part above a cut this
+  // far below the joint plane, held at the cut (joint_probe.cpp)
+  double probe_depth = 0.0;
   bool is_required(double stress) const;
   // schedule: n_increments stresses spaced geometrically from stress_min to
   // stress_max (denser at low stress), merged with the required stresses
@@ -80,9 +80,9 @@ void add_gauge_bands(Model& m, double joint_y, const JointCompressParams& p);
 
 // Probes a relaxed state (a copy of `m` is loaded; `m` is not changed).
 ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p);
-// The block of `m` within `half_height` of `joint_y` (m), its edge layers the
-// new "top" and "bottom" strips; `m` itself if the block would be all of it.
-Model probe_block(const Model& m, double joint_y, double half_height);
+// The part of `m` above joint_y - depth (m), its layer at the cut added to
+// the "bottom" strip; `m` itself if the cut would be below the specimen.
+Model probe_block(const Model& m, double joint_y, double depth);
 
 // The loading of the compression: bottom strip held, `stress` (Pa) down on
 // the top strip, side strips held horizontally.
