@@ -5,23 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "bpm/neighbours.hpp"
 #include "bpm/relax.hpp"
 #include "genesis_vessel.hpp"
 
 namespace bpm {
-
-namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 namespace {
 
@@ -58,7 +47,7 @@ detail::Vessel place(const GenesisParams& p) {
       throw InputError("could not place disk " + std::to_string(k) + " of " + std::to_string(n) +
                        " without overlap at half size; '" +
                        (p.method == GenesisMethod::radius_scaling ? "initial_porosity" : "porosity") +
-                       "' = " + num(p.porosity) +
+                       "' = " + number_text(p.porosity) +
                        " is too low for this vessel");
   }
   v.vx.assign(n, 0.0); v.vy.assign(n, 0.0); v.fx.assign(n, 0.0); v.fy.assign(n, 0.0);

@@ -1,18 +1,11 @@
 // Parameters of the BPM genesis (see genesis.hpp and docs/genesis.md).
 #include <cmath>
-#include <sstream>
 
 #include "bpm/genesis.hpp"
 
 namespace bpm {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Mean of r^2 for r uniform in [a, b].
 double mean_r2(double a, double b) { return (a * a + a * b + b * b) / 3.0; }
@@ -56,8 +49,8 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.r_min = require_positive(j, "radius_min_m", 1.0);
   p.r_max = require_positive(j, "radius_max_m", 1.0);
   if (p.r_min > p.r_max)
-    throw InputError("radius range is empty: 'radius_min_m' = " + num(p.r_min) +
-                     " exceeds 'radius_max_m' = " + num(p.r_max) +
+    throw InputError("radius range is empty: 'radius_min_m' = " + number_text(p.r_min) +
+                     " exceeds 'radius_max_m' = " + number_text(p.r_max) +
                      " (allowed: radius_min_m <= radius_max_m)");
   // A vessel must hold at least one of the largest disks across each side.
   p.width = require_number(j, "width_m", 2.0 * p.r_max, 100.0);
@@ -77,8 +70,8 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.seed = static_cast<std::uint64_t>(require_integer(j, "seed", 0, (1LL << 53)));
   const std::size_t n = p.particle_count();
   if (n < 2 || n > 5'000'000)
-    throw InputError("the vessel " + num(p.width) + " m x " + num(p.height) + " m holds " +
-                     std::to_string(n) + " disks at porosity " + num(p.porosity) +
+    throw InputError("the vessel " + number_text(p.width) + " m x " + number_text(p.height) + " m holds " +
+                     std::to_string(n) + " disks at porosity " + number_text(p.porosity) +
                      " (allowed: 2 to 5000000 disks)");
   return p;
 }

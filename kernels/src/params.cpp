@@ -95,4 +95,10 @@ json read_json_file(const std::string& path) {
   }
 }
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace bpm

@@ -31,5 +31,7 @@ std::vector<double> require_number_list(const json& j, const std::string& key,
 void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
                          const std::string& where);
 json read_json_file(const std::string& path);
+// A number as a message shows it: shortest form, 0.087 not 0.087000.
+std::string number_text(double v);
 
 }  // namespace bpm
