@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stage_runner import param_hash, write_text_atomic  # noqa: E402
 import verification_params  # noqa: E402
 from report_joint import joint_rows  # noqa: E402
-from report_rows import row, text_row, within  # noqa: E402
+from report_rows import at_most, near, row, text_row, within  # noqa: E402
 
 # (file stem, caption). Figures the study did not make are listed as missing.
 FIGURES = [
@@ -83,14 +83,14 @@ def wave_rows(res):
         if bpm:
             # the resolution criterion: "changes by a few percent (the paper has about +3 %); report the
             # sign and size": the size is judged, the sign gets a row of its own
-            ok = None if d is None else (abs(d) <= 0.06)
+            ok = near(d, 0.0, 0.06)
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
                             "+3 %", "changes by a few % (|Δ| ≤ 6 %)", ok, "{:+.2f} %"))
             rows.append(text_row(f"dispersion sign {case}",
                                  None if d is None else ("rises" if d > 0 else "falls"),
                                  "rises", "the paper's sign", None if d is None else d > 0))
         else:
-            ok = None if d is None else abs(d) <= 0.015
+            ok = near(d, 0.0, 0.015)
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
                             "≤ 1 %", "change within ±1.5 %", ok, "{:+.2f} %"))
         lod = m.get("lambda_over_d_5pct")
@@ -126,15 +126,15 @@ def rock_rows(packing, uniaxial, runs):
         *[row(f"BPM porosity ({where}, %)", None if v is None else 100 * v, paper, tol,
               None if v is None else ok(100 * v), "{:.2f}")
           for where, v in (("vessel", por), ("interior, 5 mm in", inner))
-          for paper, tol, ok in (("14.3 %", "±0.3 %", lambda x: abs(x - 14.3) <= 0.3),
-                                 ("14–16 % (Sect. 2.7)", "in range", lambda x: 14 <= x <= 16))],
+          for paper, tol, ok in (("14.3 %", "±0.3 %", lambda x: near(x, 14.3, 0.3)),
+                                 ("14–16 % (Sect. 2.7)", "in range", lambda x: at_most(14, x) and at_most(x, 16)))],
         row("BPM floaters (%)", None if not p else 100 * p.get("floater_fraction", 0), "–",
-            "≤ 1 %", None if not p else p.get("floater_fraction", 1) <= 0.01, "{:.2f}"),
+            "≤ 1 %", None if not p else at_most(p.get("floater_fraction", 1), 0.01), "{:.2f}"),
         row("E, tangent mean (GPa)", None if e is None else e / 1e9, "43.5", "±10 %",
             within(e, 43.5e9, 0.10), "{:.1f}"),
         row("E spread over 0–120 MPa (sd / mean)", None if e is None else sd / e, "nearly constant",
-            "≤ 10 %", None if e is None else sd / e <= 0.10, "{:.3f}"),
-        row("ν", nu, "0.2", "±0.05", None if nu is None else abs(nu - 0.2) <= 0.05, "{:.3f}"),
+            "≤ 10 %", None if e is None else at_most(sd / e, 0.10), "{:.3f}"),
+        row("ν", nu, "0.2", "±0.05", near(nu, 0.2, 0.05), "{:.3f}"),
         row("genesis wall time (s)", gen, "–", "< 300 s", None if gen is None else gen < 300,
             "{:.0f}"),
         row("uniaxial test wall time (s)", uni, "–", "< 300 s", None if uni is None else uni < 300,
@@ -155,11 +155,11 @@ def verification_rows(summary_path):
         tag = f"K = {r['K_over_omega_Z']:g} ωZ"
         for key, name in (("error_T", "K_T"), ("error_R", "K_R")):
             rows.append(row(f"linear interface {tag}: {name} error (%)", 100 * r[key], "–",
-                            f"±{100 * vp.K_TOLERANCE:g} %", abs(r[key]) <= vp.K_TOLERANCE,
+                            f"±{100 * vp.K_TOLERANCE:g} %", near(r[key], 0.0, vp.K_TOLERANCE),
                             "{:+.2f}"))
         e = r["max_energy_error_band"]
         rows.append(row(f"linear interface {tag}: max \\|R²+T²−1\\| in band (%)", 100 * e, "–",
-                        f"≤ {100 * vp.ENERGY_TOLERANCE:g} %", e <= vp.ENERGY_TOLERANCE, "{:.2f}"))
+                        f"≤ {100 * vp.ENERGY_TOLERANCE:g} %", at_most(e, vp.ENERGY_TOLERANCE), "{:.2f}"))
     return rows
 
 

@@ -4,7 +4,7 @@ import json
 import os
 
 from joint_summary import SAME_ORDER, STATIC_DEFINITIONS
-from report_rows import row, text_row
+from report_rows import at_most, near, row, text_row
 
 
 def _gpa(k):
@@ -20,18 +20,18 @@ def stress_rows(r):
         k = r[key]
         out.append(row(f"{name} at {tag}, corrected (GPa/m)", _gpa(k), f"{paper / 1e9:.0f}",
                        f"same order: {lo / 1e9:.0f}–{hi / 1e9:.0f}",
-                       None if k is None else lo <= k <= hi, "{:.0f}"))
+                       None if k is None else at_most(lo, k) and at_most(k, hi), "{:.0f}"))
         k = r[key.replace("_Pa_per_m", "_input_section_Pa_per_m")]
         out.append(row(f"{name} at {tag}, input section as the paper (GPa/m)", _gpa(k),
                        f"{paper / 1e9:.0f}", "–", None, "{:.0f}"))
     ratio = r["K_R_over_K_T"]
     out.append(row(f"K_R / K_T at {tag}", ratio, "≈ 1", "±10 % (σ ≥ 5 MPa)",
-                   None if ratio is None or r["stress_Pa"] < 5e6 else abs(ratio - 1) <= 0.10,
+                   None if ratio is None or r["stress_Pa"] < 5e6 else near(ratio, 1.0, 0.10),
                    "{:.3f}"))
     for key, basis in (("energy_norm_band", "corrected"),
                        ("energy_norm_band_input_section", "input section")):
         e = r[key]
-        ok = None if e is None or r["stress_Pa"] < 5e6 or basis != "corrected" else abs(e - 1) <= 0.02
+        ok = None if e is None or r["stress_Pa"] < 5e6 or basis != "corrected" else near(e, 1.0, 0.02)
         out.append(row(f"√(R²+T²) at {tag}, {basis}", e, "≈ 1",
                        "±2 % (σ ≥ 5 MPa)" if basis == "corrected" else "–", ok, "{:.3f}"))
     out.append(row(f"K_inc at {tag} (GPa/m)", _gpa(r["K_inc_Pa_per_m"]), "–", "–", None,
@@ -58,7 +58,7 @@ def series_rows(s):
             q = low[f"K_{side}_over_K_inc"]
             out.append(row(f"K_{side} / K_inc at the lowest frequency ({low['frequency_Hz'] / 1e3:g}"
                            f" kHz), {stress / 1e6:g} MPa", q, "→ 1 (theory)", "±15 %",
-                           None if q is None else abs(q - 1) <= 0.15, "{:.2f}"))
+                           near(q, 1.0, 0.15), "{:.2f}"))
     return out
 
 
@@ -82,7 +82,7 @@ def energy_rows(path):
         out.append(text_row(f"energy budget at {r['stress_Pa'] / 1e6:g} MPa: plane P + non-planar "
                             "+ horizontal = sum",
                             f"{t['plane']:.3f} + {t['non_planar']:.3f} + {t['horizontal']:.3f} = "
-                            f"{t['sum']:.3f}", "≈ 1", "sum ±2 %", abs(t["sum"] - 1) <= 0.02))
+                            f"{t['sum']:.3f}", "≈ 1", "sum ±2 %", near(t["sum"], 1.0, 0.02)))
     return out
 
 
@@ -103,10 +103,10 @@ def joint_rows(summary_path, compress, runs):
     c = compress.get("bpm", {})
     rise = c.get("stiffness_rise_1_120MPa")
     rows.append(row("static tangent stiffness rise 1 → 120 MPa", rise, "rises", "≥ 10×",
-                    None if rise is None else rise >= 10, "{:.1f}×"))
+                    None if rise is None else at_most(10, rise), "{:.1f}×"))
     n = c.get("compression_points")
     rows.append(row("compression points (0.5–120 MPa)", n, "–", "≥ 30",
-                    None if n is None else n >= 30, "{:.0f}"))
+                    None if n is None else at_most(30, n), "{:.0f}"))
     k_ni, fit = c.get("bandis_K_ni"), c.get("bandis_rms_relative")
     rows.append(row("Bandis fit K_ni (GPa/m)", _gpa(k_ni), "–", "–", None, "{:.1f}"))
     rows.append(row("Bandis fit V_m (µm)", None if c.get("bandis_V_m") is None
