@@ -152,7 +152,15 @@ void check_absorption(Wave wave) {
   // The pulse reaches the probe at full amplitude: a 1D chain does not spread
   // it, and at lambda/d >= 45 its dispersion changes the peak by ~1 %.
   EXPECT_NEAR(incoming / kAmplitude, 1.0, 0.05);
-  // Resende et al.: more than 99 % efficiency.
+  // Resende et al.: more than 99 % efficiency. Held here to the chain's own
+  // reflection: R = theta^2/16 at the peak frequency (theta = 2 pi f 2r / c:
+  // 0.048 % for P, 0.119 % for S) is what the dashpot leaves, and the
+  // Ricker's energy above f (theta up to ~3x, R up to ~9x, with little of the
+  // pulse) raises the peak ratio: measured 0.069 % (P) and 0.175 % (S), 1.45x
+  // and 1.47x theta^2/16. 3x theta^2/16 leaves room for that tail and fails a
+  // dashpot a few percent off (a 2 % error in Z alone reflects 1 %).
+  const double theta = 2.0 * kPi * kFrequency * 2.0 * kR / c;
+  EXPECT_LT(reflection, 3.0 * theta * theta / 16.0);
   EXPECT_LT(reflection, 0.01);
   // A free end reflects the velocity pulse with the same sign and amplitude.
   EXPECT_GT(free_reflection, 0.9);

@@ -117,9 +117,16 @@ void check_interface(double spec, const bpm::Traces& ref) {
   EXPECT_TRUE(waves.diagnostics["window_margin_s"]["reflected_s"].get<double>() >= 0.0);
   EXPECT_TRUE(waves.diagnostics["window_margin_s"]["transmitted_s"].get<double>() >= 0.0);
   EXPECT_TRUE(waves.diagnostics["warnings"].empty());
-  EXPECT_NEAR(KT / K, 1.0, 0.03);
-  EXPECT_NEAR(KR / K, 1.0, 0.03);
-  EXPECT_LT(energy, 0.01);  // at every frequency of the band
+  // Budget: the chain's DDT has K cos(qa/2), cos(qa/2) > 0.9996 in the band
+  // (0.04 %); the 400 us window cuts the soft interface's tail, which a
+  // numerical DDT convolution puts at 0.34 % of the energy (see the top), so
+  // about half that on K. Measured: K_T +0.017, -0.022, -0.022 %, K_R -0.108,
+  // -0.015, -0.019 % and max ||R|^2+|T|^2-1| 0.31, 0.02, 0.01 % at K = 0.1, 1,
+  // 3 wZ. So 0.4 % on K (4x the worst) and 0.5 % on the energy (the 0.34 %
+  // truncation, the 0.04 % dispersion and the window's taper).
+  EXPECT_NEAR(KT / K, 1.0, 4e-3);
+  EXPECT_NEAR(KR / K, 1.0, 4e-3);
+  EXPECT_LT(energy, 5e-3);  // at every frequency of the band
   EXPECT_NEAR(r["K_T_literal_eq1_Pa_per_m"].get<double>(), 4 * KT, 1e-9 * KT);
   if (spec >= 1.0) {
     // The 400 us window cuts the soft case's phase tail (-5 % on t_g at

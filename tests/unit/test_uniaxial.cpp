@@ -2,32 +2,79 @@
 // band, equilibrium reached, and bad parameters refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
 #include "bpm/genesis.hpp"
 #include "bpm/uniaxial.hpp"
 #include "physics_helpers.hpp"
 
 namespace {
 bpm::Model small_specimen() { return bpm::test::small_bpm(0.012, 0.02, 3); }
+bpm::UniaxialParams uniaxial_params() {
+  return bpm::UniaxialParams::from_json(
+      {{"mode", "uniaxial"}, {"stresses_Pa", {2e7, 6e7, 1.2e8}}, {"equilibrium_ratio", 1e-4},
+       {"damping", 0.7}, {"max_steps_per_increment", 50000}});
+}
 }  // namespace
 
 TEST(Uniaxial, SmallSpecimenIsLinearElastic) {
   auto m = small_specimen();
-  const auto p = bpm::UniaxialParams::from_json(
-      {{"mode", "uniaxial"}, {"stresses_Pa", {2e7, 6e7, 1.2e8}}, {"equilibrium_ratio", 1e-4},
-       {"damping", 0.7}, {"max_steps_per_increment", 50000}});
-  const auto r = bpm::run_uniaxial(m, p);
+  const auto r = bpm::run_uniaxial(m, uniaxial_params());
   for (const auto& row : r["curve"]) EXPECT_TRUE(row["converged"].get<bool>());
   const double e = r["E_tangent_mean_Pa"].get<double>();
-  EXPECT_GT(e, 20e9);
-  EXPECT_LT(e, 80e9);
-  // contact bonds and no breakage: nearly linear
-  EXPECT_LT(r["E_tangent_sd_Pa"].get<double>(), 0.05 * e);
   const double nu = r["nu_mean"].get<double>();
-  EXPECT_GT(nu, 0.05);
-  EXPECT_LT(nu, 0.4);
-  // the strain grows with the stress, in proportion
   const auto& c = r["curve"];
-  EXPECT_NEAR(c[2]["strain_y"].get<double>() / c[0]["strain_y"].get<double>(), 6.0, 0.3);
+  const double strain_ratio = c[2]["strain_y"].get<double>() / c[0]["strain_y"].get<double>();
+  std::printf("E %.4g Pa (sd/mean %.4f), nu %.4f, strain at 120 / at 20 MPa %.4f\n", e,
+              r["E_tangent_sd_Pa"].get<double>() / e, nu, strain_ratio);
+  // Bands from the seed-to-seed spread of this specimen (DISABLED_SeedSpread,
+  // seeds 1-8: E mean 41.3 GPa, sd 1.66 GPa = 4.0 %; nu mean 0.196, sd 0.040):
+  // E within mean +- 4 sd (with 8 seeds the sd itself is uncertain by ~25 %, so
+  // 4 sd of the estimate is still >= 3 true sd); nu's spread is too wide for a
+  // band tighter than the former 0.05-0.4, whose upper end comes down to
+  // mean + 4 sd. Seed 3 gives E 41.2 GPa, nu 0.270.
+  EXPECT_GT(e, 41.3e9 - 4 * 1.66e9);
+  EXPECT_LT(e, 41.3e9 + 4 * 1.66e9);
+  EXPECT_GT(nu, 0.05);
+  EXPECT_LT(nu, 0.196 + 4 * 0.040);
+  // Contact bonds and no breakage: nearly linear. What is left is geometric
+  // (strain ~3e-3 at 120 MPa) and the unbonded contacts that close under
+  // load. Seeds 1-8 give E sd/mean 0.55-5.9 % and strain ratios 5.52-5.97
+  // (DISABLED_SeedSpread), so 5 % is inside the seed spread, not loose; kept.
+  EXPECT_LT(r["E_tangent_sd_Pa"].get<double>(), 0.05 * e);
+  // the strain grows with the stress, in proportion (the same 5 % linearity)
+  EXPECT_NEAR(strain_ratio, 6.0, 0.3);
+}
+
+// The seed-to-seed spread behind the E and nu bands above (run with
+// --gtest_also_run_disabled_tests --gtest_filter=Uniaxial.DISABLED_SeedSpread):
+// the same specimen and loads for seeds 1-8, printing each E and nu and their
+// mean and sample sd.
+TEST(Uniaxial, DISABLED_SeedSpread) {
+  std::vector<double> es, nus;
+  for (int seed = 1; seed <= 8; ++seed) {
+    auto m = bpm::test::small_bpm(0.012, 0.02, seed);
+    const auto r = bpm::run_uniaxial(m, uniaxial_params());
+    es.push_back(r["E_tangent_mean_Pa"].get<double>());
+    nus.push_back(r["nu_mean"].get<double>());
+    const auto& c = r["curve"];
+    std::printf("seed %d: E %.4g Pa, nu %.4f, E sd/mean %.4f, strain 120/20 MPa %.4f\n", seed,
+                es.back(), nus.back(), r["E_tangent_sd_Pa"].get<double>() / es.back(),
+                c[2]["strain_y"].get<double>() / c[0]["strain_y"].get<double>());
+  }
+  auto stats = [](const std::vector<double>& v) {
+    double s = 0, q = 0;
+    for (double x : v) s += x;
+    const double mean = s / v.size();
+    for (double x : v) q += (x - mean) * (x - mean);
+    return std::pair{mean, std::sqrt(q / (v.size() - 1))};
+  };
+  const auto [e, e_sd] = stats(es);
+  const auto [nu, nu_sd] = stats(nus);
+  std::printf("E mean %.4g Pa, sd %.3g (%.2f %%); nu mean %.4f, sd %.4f\n", e, e_sd,
+              100 * e_sd / e, nu, nu_sd);
 }
 
 TEST(Uniaxial, RefusesDecreasingStresses) {
