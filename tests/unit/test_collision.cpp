@@ -119,8 +119,9 @@ class TwoDiskCollision : public ::testing::TestWithParam<CollisionCase> {};
 // with sin(omega_d dt/2) = omega dt/2, so the half period is shorter by
 // (omega dt)^2/24 = (pi/2000)^2/24 ~ 1e-7 (the convergence test below shows
 // that this is the whole error: the onset of contact between two steps adds
-// none that is visible). 0.1 % is the requirement; an error in the
-// mass, the stiffness or the force direction would be far larger.
+// none that is visible): measured -1.03e-7 in all three cases. So 1e-6 on
+// the duration (the required 0.1 % would pass a stiffness 0.2 % off); an
+// error in the mass, the stiffness or the force direction is far larger.
 TEST_P(TwoDiskCollision, DurationIsHalfPeriodOfReducedMassAndRestitutionIsOne) {
   const auto& c = GetParam();
   const CollisionResult r = collide(c, 1.0 / 2000.0);
@@ -130,18 +131,25 @@ TEST_P(TwoDiskCollision, DurationIsHalfPeriodOfReducedMassAndRestitutionIsOne) {
   std::printf("[%s] duration %.9g s, pi sqrt(m*/kn) %.9g s (rel. err %.2e); restitution %.9f\n",
               c.name, r.duration, expected_duration, r.duration / expected_duration - 1.0,
               (r.v2n - r.v1n) / (c.u1 + c.u2));
-  EXPECT_NEAR(r.duration / expected_duration, 1.0, 1e-3)
+  EXPECT_NEAR(r.duration / expected_duration, 1.0, 1e-6)
       << "measured " << r.duration << " s, pi sqrt(m*/kn) = " << expected_duration << " s";
 
   // restitution: relative normal velocity after over before
   const double v1 = c.u1, v2 = -c.u2;
   const double restitution = (r.v2n - r.v1n) / (v1 - v2);
-  EXPECT_NEAR(restitution, 1.0, 1e-3);
+  // Central differences on a linear spring conserve a shadow energy exactly,
+  // so the exit speed differs from the entry speed only by the sampling of
+  // the separation within one step: O((omega dt)^2) = 2.5e-6 at most
+  // (measured: 2e-10). 1e-5 on the restitution and the exit velocities.
+  const double overlap_ratio = r.max_overlap / ((v1 - v2) * std::sqrt(m_star / r.kn));
+  std::printf("[%s] restitution - 1 %.2e, peak overlap / (v / omega) - 1 %.2e\n", c.name,
+              restitution - 1.0, overlap_ratio - 1.0);
+  EXPECT_NEAR(restitution, 1.0, 1e-5);
   // exit velocities of an elastic impact, relative to the approach speed
   const double v1_exit = ((r.m1 - r.m2) * v1 + 2.0 * r.m2 * v2) / (r.m1 + r.m2);
   const double v2_exit = ((r.m2 - r.m1) * v2 + 2.0 * r.m1 * v1) / (r.m1 + r.m2);
-  EXPECT_NEAR(r.v1n, v1_exit, 1e-3 * (v1 - v2));
-  EXPECT_NEAR(r.v2n, v2_exit, 1e-3 * (v1 - v2));
+  EXPECT_NEAR(r.v1n, v1_exit, 1e-5 * (v1 - v2));
+  EXPECT_NEAR(r.v2n, v2_exit, 1e-5 * (v1 - v2));
   // momentum: the pair forces are equal and opposite, so it is conserved to round-off
   EXPECT_NEAR(r.m1 * r.v1n + r.m2 * r.v2n, r.m1 * v1 + r.m2 * v2,
               1e-12 * (r.m1 + r.m2) * (v1 - v2));
@@ -151,8 +159,11 @@ TEST_P(TwoDiskCollision, DurationIsHalfPeriodOfReducedMassAndRestitutionIsOne) {
   // (round-off of the oblique normal leaves spins of order 1e-13 rad/s)
   EXPECT_NEAR(r.w1 * c.r1, 0.0, 1e-9 * (v1 - v2));
   EXPECT_NEAR(r.w2 * c.r2, 0.0, 1e-9 * (v1 - v2));
-  // the peak overlap is (approach speed) / omega, omega = sqrt(kn/m*)
-  EXPECT_NEAR(r.max_overlap / ((v1 - v2) * std::sqrt(m_star / r.kn)), 1.0, 1e-3);
+  // the peak overlap is (approach speed) / omega, omega = sqrt(kn/m*); the
+  // largest sampled overlap misses the peak by at most half a step of phase,
+  // 1 - cos(omega dt/2) = (omega dt)^2/8 = 3.1e-7, plus the same (omega dt)^2
+  // = 2.5e-6 shadow-energy term (measured: 1.9e-7 at most): 1e-5
+  EXPECT_NEAR(overlap_ratio, 1.0, 1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(
