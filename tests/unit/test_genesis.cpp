@@ -93,6 +93,7 @@ TEST(Genesis, ParticleCountFollowsPorosity) {
   // initial porosity of radius_scaling and the final one of vessel_servo
   const double r2 = (0.25e-6 + 0.5e-3 * 0.83e-3 + 0.83e-3 * 0.83e-3) / 3.0;
   const auto p = bpm::GenesisParams::from_json(small_params());
+  // 0.5: the count is the formula rounded to an integer
   EXPECT_NEAR(static_cast<double>(p.particle_count()),
               0.913 * 0.012 * 0.02 / (bpm::kPi * r2), 0.5);
   const auto q = bpm::GenesisParams::from_json(servo_params());
@@ -103,7 +104,10 @@ TEST(Genesis, ParticleCountFollowsPorosity) {
   j["width_m"] = 0.09;
   j["height_m"] = 0.6;
   const auto paper = bpm::GenesisParams::from_json(j);
-  EXPECT_NEAR(static_cast<double>(paper.particle_count()), 34773.0, 0.02 * 34773.0);
+  // The formula gives 34,774; n0 = 0.087 is given to three digits, and its
+  // +-0.0005 moves N by 0.0005 / 0.913 = 0.055 %, 19 disks (the report's 2 %
+  // judges the packed specimen, not this count)
+  EXPECT_NEAR(static_cast<double>(paper.particle_count()), 34773.0, 0.0005 / 0.913 * 34773.0);
 }
 
 TEST(Genesis, SmallVesselIsDeterministicAndBonded) {
@@ -126,7 +130,9 @@ TEST(Genesis, SmallVesselIsDeterministicAndBonded) {
   EXPECT_GT(r["coordination_number"].get<double>(), 3.0);
   EXPECT_LT(r["porosity"].get<double>(), 0.25);
   for (const char* g : {"bottom", "top", "left", "right"}) EXPECT_GT(a.members(g).size(), 0u) << g;
-  // the released specimen carries no net stress
+  // the released specimen carries no net stress: what the relaxation leaves
+  // (force ratio 1e-4) is far below a tenth of the installed sigma0, which the
+  // bound tells apart from a specimen still under its installation stress
   const auto s = bpm::average_stress(a);
   EXPECT_LT(std::abs(s[0]) + std::abs(s[1]), 0.1 * p.isotropic_stress);
   std::remove(fa.c_str());

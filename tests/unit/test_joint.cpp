@@ -146,6 +146,10 @@ TEST(Joint, HardSqueezeNeverCrossesCentres) {
   // static overlap from the bilinear law: F = kn (d_ki U* + d_kf (U - U*))
   const double force = 10.0 * 120e6 * 2.0 * r, u_star = 0.1 * r;
   const double u_static = u_star + (force / kn - 0.01 * u_star) / 1.0;
+  // 20000 steps at local damping 0.7 leave the pair at rest to far below
+  // 1e-3 of the overlap; 1e-3 tells the second branch (kn) from the first
+  // (0.01 kn, which would give an overlap ~100x larger) and from a d_kf 0.2 %
+  // off, and it is what "static" means for this check.
   EXPECT_NEAR(2.0 * r - (m.particles.y[1] - m.particles.y[0]), u_static, 1e-3 * u_static);
-  EXPECT_LT(max_overlap, 0.5 * r);
+  EXPECT_LT(max_overlap, 0.5 * r);  // Fig. 7's failure is an overlap near 2r: half a radius is far from it
 }

@@ -76,12 +76,14 @@ const Runs& runs() {
 TEST(JointDynamic, TransitionLeavesTheModelQuiet) {
   const auto& r = runs();
   for (const auto* t : {&r.joint.transition, &r.reference.transition}) {
+    // the transition's own criterion (quiet_fraction 0.01 of the pulse amplitude)
     EXPECT_LT(t->rms_velocity, 0.01 * 8.8e-3) << "RMS velocity before injection";
     EXPECT_GE(t->rounds, 1);
     EXPECT_EQ(t->rms_history.back(), t->rms_velocity);
   }
   // Same balls (ids); the jointed specimen's upper half has sunk by the closure of
   // the cut band's aperture (a fraction of a ball), so positions differ by that.
+  // the sinking is the cut band's aperture, under a ball diameter (1.0-1.66 mm)
   EXPECT_LT(r.reference.traces.meta["probe_match_max_m"].get<double>(), 1e-3)
       << "the reference probes sit where the joint run's do";
 }
@@ -95,6 +97,9 @@ TEST(JointDynamic, PulseCrossesTheJointAndExtractionAcceptsTheTraces) {
   const auto top_j = bpm::section_average(t, 2, "vy");
   const auto pin = bpm::find_peak(input, t.t0, t.dt), ptop = bpm::find_peak(top, t.t0, t.dt);
   const auto pj = bpm::find_peak(top_j, t.t0, t.dt);
+  // 2 mm above the strip in a BPM 15 mm wide, the section average of 3 probes
+  // carries the strip's pulse with the scatter of a disordered packing at
+  // 200 kHz (lambda/d ~ 15): a check that it is the input, not a measure of it
   EXPECT_NEAR(pin.amplitude, 8.8e-3, 0.3 * 8.8e-3) << "input section follows the strip";
   EXPECT_GT(ptop.time, pin.time) << "the pulse travels up";
   EXPECT_LT(std::abs(pj.amplitude), std::abs(ptop.amplitude))

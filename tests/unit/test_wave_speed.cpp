@@ -126,6 +126,10 @@ TEST_P(WaveSpeed, At10kHzWithin1PercentOfLongWaveSpeed) {
               c.name, m.particles.size(), static_cast<long>(std::ceil(w.duration / w.dt)), seconds,
               cp, c_peak, 100.0 * (c_peak / cp - 1.0), c_xcorr, 100.0 * (c_xcorr / cp - 1.0),
               p_lower.amplitude, p_upper.amplitude);
+  // Against the bulk speed: the narrow strip's missing diagonals (-0.4 % at
+  // 67 disks, docs/paper.md) plus the top reflection's ~0.1 % bias; 1 % is
+  // the report's judgement of the paper-size lattices (1.5 %) made tighter,
+  // the sharper check follows.
   EXPECT_NEAR(c_peak / cp, 1.0, 0.01);
   EXPECT_NEAR(c_xcorr / cp, 1.0, 0.01);
   // Sharper: against the narrow-strip prediction c sqrt((2N-1)/(2N)) for
