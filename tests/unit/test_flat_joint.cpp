@@ -171,9 +171,15 @@ TEST(FlatJoint, StaticIncrementalStiffnessMatchesClosedForm) {
               100 * (K_half / fj.K_nominal - 1), 100 * (K_exact / fj.K_nominal - 1),
               wall_clock() - t0);
   EXPECT_EQ(gauge.upper.size() + gauge.lower.size(), 2u * kWidthBalls - 1);  // two rows
-  EXPECT_NEAR(K / fj.K_nominal, 1.0, 0.02);
-  EXPECT_NEAR(K_half / K, 1.0, 1e-3);   // equilibrium noise well below the closure step
-  EXPECT_NEAR(K_exact / K, 1.0, 1e-3);  // install_uniaxial_prestress is that equilibrium
+  // Measured: K_inc -5.8e-5 of K_nominal, -4.0e-5 at half the ratio, -7.4e-5
+  // from the exact static states. Budget: the relaxation's noise (halving the
+  // ratio moves K by 2e-5) on top of what the exact states leave (7.4e-5:
+  // finite differences over +-0.25 MPa of a state that is linear only to the
+  // strain, ~1e-4). So 3e-4 on K against K_nominal and 1e-4 between the
+  // relaxed and exact states and the two ratios.
+  EXPECT_NEAR(K / fj.K_nominal, 1.0, 3e-4);
+  EXPECT_NEAR(K_half / K, 1.0, 1e-4);   // equilibrium noise well below the closure step
+  EXPECT_NEAR(K_exact / K, 1.0, 1e-4);  // install_uniaxial_prestress is that equilibrium
 }
 
 // ---- waves across the joint ----------------------------------------------
@@ -291,9 +297,14 @@ TEST(FlatJoint, DdtFitRecoversClosedFormAcrossTheJoint) {
   // first branch throughout: the wave's stress (0.14 MPa, below 0.3 MPa
   // with the reflection) adds less than 30 % to the 1 MPa overlap
   EXPECT_LT(1.3 * run.joint_overlap, 1.0);
-  EXPECT_NEAR(KT / fj.K, 1.0, 0.03);
-  EXPECT_NEAR(KR / fj.K, 1.0, 0.03);
-  EXPECT_LT(energy, 0.01);
+  // Measured: K_T -0.041 %, K_R -0.037 %, max |sqrt(R^2+T^2) - 1| 4.0e-6.
+  // Budget: the lattice's dispersion, K cos(qa/2) with cos(qa/2) > 0.9996 in
+  // the band (0.04 %, the same as the linear interface's chain), and the
+  // windows' taper; the joint is lossless and linear, so the energy norm is
+  // off only by the windows (a few 1e-6). So 0.2 % on K and 2e-5 on energy.
+  EXPECT_NEAR(KT / fj.K, 1.0, 2e-3);
+  EXPECT_NEAR(KR / fj.K, 1.0, 2e-3);
+  EXPECT_LT(energy, 2e-5);
 }
 
 }  // namespace
