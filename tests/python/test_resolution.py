@@ -15,7 +15,10 @@ from conftest import REPO, run_snakemake
 
 QUICK = REPO / "configs" / "quick.yaml"
 REAL_BIN = REPO / "build" / "bin"
-ORGANISED_TOLERANCE = 0.015  # organised packings within 1.5 % of analytic
+# organised packings within 1.5 % of analytic: the report's band for the lattices; the quick
+# study's narrow strips lose 0.4-0.8 % to the side walls' missing diagonals (docs/paper.md)
+# and its short path adds the top reflection's bias and the peak picking of a few samples
+ORGANISED_TOLERANCE = 0.015
 
 
 def test_threshold_crossing_interpolates_in_log_lambda():

@@ -22,6 +22,8 @@ def test_analytic_p_speed_matches_paper(config, case, c_p_paper):
     p = study_params.packing_params(config, case)
     c_p, _ = study_params.analytic_speeds_m_s(p["kind"], p["kn_N_per_m"], p["ks_N_per_m"],
                                               p["rho_ball_kg_m3"])
+    # the quoted speeds are rounded to whole m/s (+-0.5); 1 m/s allows that and
+    # the densities' rounding in the config, and fails a formula 0.02 % off
     assert c_p == pytest.approx(c_p_paper, abs=1.0)
 
 
