@@ -39,6 +39,7 @@ TEST(Ddt, EnergyBandOfARicker) {
     f.push_back(df * k);
     a.push_back(std::pow(f.back() / fp, 2) * std::exp(-std::pow(f.back() / fp, 2)));
   }
+  // the edges are bins of a 50 Hz grid, 0.0033 fp apart: 0.005 fp is one bin and a half
   const auto b = bpm::ddt::energy_band(f, a, 0.1);
   EXPECT_NEAR(b.f_lo / fp, 0.196, 0.005);
   EXPECT_NEAR(b.f_hi / fp, 2.212, 0.005);

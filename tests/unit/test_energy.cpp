@@ -17,8 +17,9 @@
 // Its energy lies in the lowest modes, with omega ~ c_p * pi / L for a
 // lattice of size L. dt is chosen so that (omega dt)^2/4 = 2.5e-5 for
 // omega = 2 c_p pi / L (twice the lowest wave number, a margin for the
-// content of the field at higher wave numbers), a quarter of the required
-// 1e-4. The bound does not grow with the number of steps.
+// content of the field at higher wave numbers). The test holds the energy to
+// that bound, (omega dt)^2/4 = 2.5e-5 (measured: 8.4e-6 over 20,000 steps;
+// 1e-4 was required before). The bound does not grow with the number of steps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,7 +122,7 @@ EnergyRun run_energy(Lattice l, double local_damping) {
   return r;
 }
 
-TEST(EnergyConservation, UndampedBondedLatticeKeepsEnergyToOnePartIn1e4) {
+TEST(EnergyConservation, UndampedBondedLatticeKeepsEnergyWithinTheLeapfrogBound) {
   const EnergyRun r = run_energy(energy_lattice(), 0.0);
   std::printf("dt = %.4g s, omega dt = %.4g, bound (omega dt)^2/4 = %.3g; over %ld steps: "
               "max |dE|/E0 = %.3g (centred), %.3g (half-step KE), %.3g (no shear springs), "
@@ -129,7 +130,7 @@ TEST(EnergyConservation, UndampedBondedLatticeKeepsEnergyToOnePartIn1e4) {
               r.dt, r.omega_dt, 0.25 * r.omega_dt * r.omega_dt, kSteps, r.max_rel_dev,
               r.max_rel_dev_half, r.max_rel_dev_normal, r.final_rel_dev,
               100.0 * r.max_shear_share);
-  EXPECT_LT(r.max_rel_dev, 1e-4);
+  EXPECT_LT(r.max_rel_dev, 0.25 * r.omega_dt * r.omega_dt);
   // The measure can fail: the first-order half-step kinetic energy
   // oscillates by ~ omega dt/2 (> 1e-3 here), and leaving the shear springs
   // out loses their share of the energy (the field shears the lattice, so

@@ -20,6 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The table and the law compute the same few operations; the table's values
+// are stored to 17 significant digits, so they agree to ~1e-16. 1e-12 allows
+// a compiler's different contraction (FMA) of a handful of operations and
+// fails any change of the law itself.
 constexpr double kRelTol = 1e-12;
 
 std::vector<fs::path> golden_files() {

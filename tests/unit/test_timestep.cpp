@@ -22,6 +22,8 @@ namespace {
 
 using namespace bpm;
 
+// critical_timestep and the hand formula do a sqrt of a ratio of a few sums:
+// round-off of ~1e-16 each; 1e-12 fails any factor of a stiffness or a mass.
 constexpr double kRoundOff = 1e-12;
 
 struct LatticeCase {
