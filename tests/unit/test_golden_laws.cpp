@@ -20,10 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The table and the law compute the same few operations; the table's values
-// are stored to 17 significant digits, so they agree to ~1e-16. 1e-12 allows
-// a compiler's different contraction (FMA) of a handful of operations and
-// fails any change of the law itself.
+// Budget (see the top): the same formulas, associated differently, a few ulp
+// of ~1e-16 each; 1e-12 fails any change of substance in the law.
 constexpr double kRelTol = 1e-12;
 
 std::vector<fs::path> golden_files() {
