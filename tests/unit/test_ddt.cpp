@@ -71,6 +71,7 @@ constexpr double kSpecs[] = {0.1, 1.0, 3.0};  // K / (w_peak Z) at 15 kHz
 
 struct NoisyFits {
   double worst = 0.0;          // max |K_fit/K - 1| over the specs and both coefficients
+  double max_rms = 0.0;        // largest rms residual of the six fits
   double err[3][2] = {};       // K_fit/K - 1 per spec, transmission and reflection
   double predicted_sd[3][2] = {};  // linearised prediction of the sd of ln K_fit
 };
@@ -96,8 +97,10 @@ NoisyFits noisy_fits(std::uint64_t seed) {
       jj[1] += jr * jr, jjyy[1] += jr * jr * R * R;
     }
     using bpm::ddt::Coefficient;
-    const double kt = bpm::ddt::fit_stiffness(omega, t, kZ, Coefficient::kTransmission).K;
-    const double kr = bpm::ddt::fit_stiffness(omega, r, kZ, Coefficient::kReflection).K;
+    const auto ft = bpm::ddt::fit_stiffness(omega, t, kZ, Coefficient::kTransmission);
+    const auto fr = bpm::ddt::fit_stiffness(omega, r, kZ, Coefficient::kReflection);
+    const double kt = ft.K, kr = fr.K;
+    out.max_rms = std::max({out.max_rms, ft.rms_residual, fr.rms_residual});
     out.err[s][0] = kt / K - 1.0;
     out.err[s][1] = kr / K - 1.0;
     for (int c = 0; c < 2; ++c) {
@@ -143,6 +146,9 @@ TEST(Ddt, FitRecoversKnownStiffness) {
     EXPECT_NEAR(fre.K / K, 1.0, 1e-9) << spec;
   }
   const auto n = noisy_fits(7);
+  // The residual is the noise: rms kNoise/sqrt3 = 0.58 % of a ratio <= 1; the
+  // sample rms of 301 uniform values scatters by 2.6 % (1 sd) about it: 10 %.
+  EXPECT_LT(n.max_rms, 1.1 * kNoise / std::sqrt(3.0));
   for (int s = 0; s < 3; ++s)
     for (int c = 0; c < 2; ++c)
       EXPECT_NEAR(n.err[s][c], 0.0, kSigmas * n.predicted_sd[s][c])
