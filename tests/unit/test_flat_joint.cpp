@@ -23,11 +23,9 @@
 //   - ks dropped from the closed form: all +13.3 %; dropped from the joint
 //     law instead: K_inc -13.0 %, K_T and K_R -12.0 %;
 //   - the wall correction dropped (K_nominal = K): K_inc -10.0 %;
-//   - the model's d_ki 2 % high: K_inc +2.2 % fails, the waves' +2.0 % pass
-//     (inside 3 %); 4 % high: K_inc +4.5 %, K_T and K_R +4.0 %, all fail;
-//   - not caught: plain walls (full-mass, turning wall balls) put the waves
-//     at -2.7 %, the homogenised column's sqrt(2(N-1)/(2N-1)) - 1, inside
-//     3 %: hence the mirror walls (docs/flat_joint.md).
+//   - d_ki 2 % high: K_inc +2.2 %, K_T, K_R +2.0 % (4 %: +4.5, +4.0 %): all fail;
+//   - plain walls (full-mass, turning) put the waves at -2.7 %, sqrt(2(N-1)/(2N-1)) - 1 of
+//     the homogenised column: outside 0.2 % (3 % before let it pass; docs/flat_joint.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -171,12 +169,8 @@ TEST(FlatJoint, StaticIncrementalStiffnessMatchesClosedForm) {
               100 * (K_half / fj.K_nominal - 1), 100 * (K_exact / fj.K_nominal - 1),
               wall_clock() - t0);
   EXPECT_EQ(gauge.upper.size() + gauge.lower.size(), 2u * kWidthBalls - 1);  // two rows
-  // Measured: K_inc -5.8e-5 of K_nominal, -4.0e-5 at half the ratio, -7.4e-5
-  // from the exact static states. Budget: the relaxation's noise (halving the
-  // ratio moves K by 2e-5) on top of what the exact states leave (7.4e-5:
-  // finite differences over +-0.25 MPa of a state that is linear only to the
-  // strain, ~1e-4). So 3e-4 on K against K_nominal and 1e-4 between the
-  // relaxed and exact states and the two ratios.
+  // Budget: relaxation noise (2e-5 on halving the ratio) on what the exact states leave
+  // (7.4e-5): 3e-4 on K, 1e-4 between states. Measured: -5.8e-5, -4.0e-5 at half ratio.
   EXPECT_NEAR(K / fj.K_nominal, 1.0, 3e-4);
   EXPECT_NEAR(K_half / K, 1.0, 1e-4);   // equilibrium noise well below the closure step
   EXPECT_NEAR(K_exact / K, 1.0, 1e-4);  // install_uniaxial_prestress is that equilibrium
@@ -294,14 +288,10 @@ TEST(FlatJoint, DdtFitRecoversClosedFormAcrossTheJoint) {
     EXPECT_GE(waves.diagnostics["window_margin_s"][w].get<double>(), 0.0) << w;
   EXPECT_TRUE(waves.diagnostics["warnings"].empty());
   EXPECT_TRUE(waves.diagnostics["notes"].empty());  // no top echo in the transmitted window
-  // first branch throughout: the wave's stress (0.14 MPa, below 0.3 MPa
-  // with the reflection) adds less than 30 % to the 1 MPa overlap
+  // first branch: the wave (0.14 MPa, < 0.3 with the reflection) adds < 30 % to 1 MPa
   EXPECT_LT(1.3 * run.joint_overlap, 1.0);
-  // Measured: K_T -0.041 %, K_R -0.037 %, max |sqrt(R^2+T^2) - 1| 4.0e-6.
-  // Budget: the lattice's dispersion, K cos(qa/2) with cos(qa/2) > 0.9996 in
-  // the band (0.04 %, the same as the linear interface's chain), and the
-  // windows' taper; the joint is lossless and linear, so the energy norm is
-  // off only by the windows (a few 1e-6). So 0.2 % on K and 2e-5 on energy.
+  // Budget: dispersion K cos(qa/2) > 0.9996 K (0.04 %) and the windows (a lossless joint:
+  // a few 1e-6 on the energy): 0.2 %, 2e-5. Measured: -0.041 %, -0.037 %, 4.0e-6.
   EXPECT_NEAR(KT / fj.K, 1.0, 2e-3);
   EXPECT_NEAR(KR / fj.K, 1.0, 2e-3);
   EXPECT_LT(energy, 2e-5);
