@@ -348,6 +348,8 @@ TEST_F(CliBadInput, InjectTimestepAboveCritical) {
   const std::regex re("critical timestep ([0-9.eE+-]+) s");
   ASSERT_TRUE(std::regex_search(r.err, m, re)) << r.err;
   const double dt_crit = std::stod(m[1]);
+  // the paper's lattices have dt_crit ~ 1e-7 s (kn 62 GN/m, r 0.665 mm): the
+  // printed number is the right order, 1e-6 s is refused
   EXPECT_GT(dt_crit, 1e-8);
   EXPECT_LT(dt_crit, 1e-6);
   j["dt_s"] = 0.99 * dt_crit;

@@ -80,6 +80,9 @@ void expect_plain_sum(bpm::Model m) {
   double r_max = 0.0, f_max = 0.0;
   for (double r : m.particles.radius) r_max = std::max(r_max, r);
   for (double f : expected.fx) f_max = std::max(f_max, std::abs(f));
+  // Budget: both sums add the same few contact forces, each of at most kn 2r
+  // (an overlap of a diameter), in different orders: a few ulp of that scale
+  // per term; 64 ulp of it, while a dropped or doubled contact is ~1e4 of it.
   const double tol = 64.0 * std::numeric_limits<double>::epsilon() * law.p.kn * 2.0 * r_max;  // N
   ASSERT_GT(f_max, 1e4 * tol) << "the test state carries no force";
   const auto& p = m.particles;

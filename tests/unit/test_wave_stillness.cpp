@@ -88,6 +88,8 @@ TEST(WaveStillness, ALatticeAtRestReportsNoMotion) {
   const test::SingleThread one_thread;
   Model m = test::lattice("hexagonal", 0.03, 0.1, kRadius, kKn, kKs, kRho);
   const Traces t = run_wave_test(m, wave(), false);
+  // touching disks in exact rows carry only round-off forces (~1e-16 of kn r),
+  // so any motion before the wave is round-off: 1e-6 of the pulse amplitude
   EXPECT_LT(t.meta.at("pre_arrival_motion").get<double>(), 1e-6);
 }
 
