@@ -10,6 +10,14 @@
 # rebuilds only what it touches. Extra arguments go to ctest (e.g. -R 'Joint|Ddt' to
 # restrict the run). Takes a rebuild plus a ctest run per mutation (an hour or more on
 # 2 shared cores for the whole suite).
+#
+# Last run (the tree of commit 954fd48, full ctest, 116 tests), what caught each:
+#   dashpot impedance 2 % off: AbsorbingBoundary P wave, LinearInterface;
+#   DDT impedance 2 % off: LinearInterface (and FlatJoint since its 0.2 % band: K +1.96 %);
+#   ks on the joint law's second branch: GoldenLaws, JointLawStep;
+#   a band's last per-contact contact dropped: 18 tests (StepForces x3, collision, energy,
+#     absorbing, flat joint, genesis, hexagonal elasticity, joint, joint law, ...);
+#   Ricker amplitude doubled: AbsorbingBoundary x3, JointDynamic, WaveSpeed x6.
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 scratch=${1:-/tmp/bpmwave-mutations}
