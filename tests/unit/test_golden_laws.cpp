@@ -20,6 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Budget (see the top): the same formulas, associated differently, a few ulp
+// of ~1e-16 each; 1e-12 fails any change of substance in the law.
 constexpr double kRelTol = 1e-12;
 
 std::vector<fs::path> golden_files() {
