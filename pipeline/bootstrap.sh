@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libfftw3-dev nlohmann-json3-dev libsqlite3-dev
           libgtest-dev libbenchmark-dev libcli11-dev snakemake python3-matplotlib python3-numpy
-          python3-jsonschema python3-yaml python3-pytest sqlite3)
+          python3-jsonschema python3-yaml python3-pytest python3-meshio sqlite3)
 
 missing=()
 for package in "${PACKAGES[@]}"; do
