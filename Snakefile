@@ -41,6 +41,7 @@ include: "pipeline/rules/verification.smk"  # before database.smk: it adds run r
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
 include: "pipeline/rules/report.smk"
+include: "pipeline/rules/export_vtk.smk"  # on request only: `snakemake export_vtk`, not in all
 
 rule all:
     input:

@@ -3,13 +3,16 @@
 
   export_vtk.py --state S.bin [--reference R.bin] --out S.vtu
   export_vtk.py --state A.bin B.bin ... --time 5 25 ... [--reference R.bin] --series OUT.pvd
+  export_vtk.py --snapshots snapshots.json --series OUT.pvd
 
 One .vtu per state, written by meshio: the balls are points (one vertex cell each) with the
 point data radius, velocity, displacement (against --reference, matched by ball id), id, the
 group mask and one 0/1 array per group, and the resultant contact force; the contacts are
 line cells with the cell data normal_force, shear_force, bonded and law. With --series, the
 .vtu files go beside OUT.pvd as OUT_<state name>.vtu and OUT.pvd lists them at the --time
-values (ParaView's time axis). Every file is written to a temporary name and renamed.
+values (ParaView's time axis). --snapshots exports a joint wave run's velocity snapshots
+(points only: radius, velocity) as OUT_<k>.vtu at their times in seconds (vtk_snapshots.py).
+Every file is written to a temporary name and renamed.
 
 A failure prints one line "export_vtk.py: error: FILE: key = value, allowed ..." and exits:
    2  bad command line
@@ -17,6 +20,7 @@ A failure prints one line "export_vtk.py: error: FILE: key = value, allowed ..."
    4  a state file is not a version-1 BPMSTATE file, or is truncated or corrupt
    5  a value is out of its allowed range (non-finite number, radius <= 0, ...)
    6  a ball of the state has no ball of the same id in the reference state
+   7  the snapshots file is unreadable or malformed
    8  an output could not be written
    1  python3-meshio is not installed
 """
@@ -36,6 +40,7 @@ except ImportError:  # one line, not a traceback: the fix is an apt package
 
 import bpm_state
 import contact_forces
+import vtk_snapshots
 
 PROG = "export_vtk.py"
 EXIT_REFERENCE = 6
@@ -146,17 +151,32 @@ def series_name(pvd, state):
     return f"{stem}_{os.path.splitext(os.path.basename(state))[0]}.vtu"
 
 
+def write_pvd(pvd, entries):
+    def write(tmp):
+        with open(tmp, "w") as handle:
+            handle.write(pvd_text(entries))
+    replace_atomically(pvd, write)
+
+
 def write_series(states, times, pvd, reference):
     entries = []
     for state, t in zip(states, times):
         name = series_name(pvd, state)
         write_vtu(state, os.path.join(os.path.dirname(os.path.abspath(pvd)), name), reference)
         entries.append((t, name))
+    write_pvd(pvd, entries)
 
-    def write(tmp):
-        with open(tmp, "w") as handle:
-            handle.write(pvd_text(entries))
-    replace_atomically(pvd, write)
+
+def write_snapshots(path, pvd):
+    entries = []
+    stem = os.path.splitext(os.path.basename(pvd))[0]
+    for k, (t, arrays) in enumerate(vtk_snapshots.read_snapshots(path)):
+        mesh = vtk_snapshots.snapshot_mesh(meshio, arrays)
+        name = f"{stem}_{k:03d}.vtu"
+        out = os.path.join(os.path.dirname(os.path.abspath(pvd)), name)
+        replace_atomically(out, lambda tmp: meshio.write(tmp, mesh, file_format="vtu"))
+        entries.append((t, name))
+    write_pvd(pvd, entries)
 
 
 class Parser(argparse.ArgumentParser):
@@ -166,13 +186,19 @@ class Parser(argparse.ArgumentParser):
 
 def parse_args(argv):
     ap = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--state", nargs="+", required=True, help="BPMSTATE file(s)")
+    source = ap.add_mutually_exclusive_group(required=True)
+    source.add_argument("--state", nargs="+", help="BPMSTATE file(s)")
+    source.add_argument("--snapshots", help="a joint wave run's snapshots.json (with --series)")
     ap.add_argument("--reference", help="state whose positions the displacement is taken from")
     out = ap.add_mutually_exclusive_group(required=True)
     out.add_argument("--out", help="the .vtu of one state")
     out.add_argument("--series", help="the .pvd of several states (with --time)")
     ap.add_argument("--time", nargs="+", type=float, help="one value per state (--series)")
     args = ap.parse_args(argv)
+    if args.snapshots and (args.out or args.time or args.reference):
+        ap.error("--snapshots takes only --series, allowed no --out, --time or --reference")
+    if args.snapshots:
+        return args
     if args.out and len(args.state) != 1:
         ap.error(f"--state has {len(args.state)} files, allowed 1 with --out (use --series)")
     if args.series and (args.time is None or len(args.time) != len(args.state)):
@@ -189,11 +215,13 @@ def main(argv=None):
         reference = None
         if args.reference:
             reference = (args.reference, bpm_state.read_state(args.reference)[1])
-        if args.out:
+        if args.snapshots:
+            write_snapshots(args.snapshots, args.series)
+        elif args.out:
             write_vtu(args.state[0], args.out, reference)
         else:
             write_series(args.state, args.time, args.series, reference)
-    except (bpm_state.StateError, ExportError) as e:
+    except (bpm_state.StateError, ExportError, vtk_snapshots.SnapshotError) as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return e.code
     except KeyboardInterrupt:

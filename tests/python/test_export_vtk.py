@@ -142,3 +142,22 @@ def test_state_written_by_the_packing_executable(tmp_path):
     assert len(mesh.cells[1].data) == report["n_contacts"]
     # an unloaded lattice: touching neighbours, no force anywhere
     assert np.abs(mesh.cell_data["normal_force"][1]).max() < 1e-6 * params["kn_N_per_m"] * 5e-4
+
+
+def test_wave_snapshots_become_a_point_series(tmp_path):
+    snap = {"t_s": 1e-5, "x_m": [0.001, 0.002], "y_m": [0.05, 0.051], "radius_m": [R, R],
+            "vx_m_s": [0.1, 0.2], "vy_m_s": [0.3, 0.4]}
+    path = tmp_path / "snapshots.json"
+    path.write_text(json.dumps({"stress_Pa": 5e6, "snapshots": [snap, dict(snap, t_s=2e-5)]}))
+    pvd = tmp_path / "vtk" / "waves_5MPa.pvd"
+    result = export("--snapshots", path, "--series", pvd)
+    assert result.returncode == 0, result.stderr
+    rows = ET.parse(pvd).getroot().findall("./Collection/DataSet")
+    assert [r.get("file") for r in rows] == ["waves_5MPa_000.vtu", "waves_5MPa_001.vtu"]
+    assert [float(r.get("timestep")) for r in rows] == [1e-5, 2e-5]
+    mesh = meshio.read(pvd.parent / "waves_5MPa_001.vtu")
+    assert mesh.point_data["velocity"].tolist() == [[0.1, 0.3, 0.0], [0.2, 0.4, 0.0]]
+
+    path.write_text(json.dumps({"snapshots": [dict(snap, vy_m_s=[0.3])]}))
+    result = export("--snapshots", path, "--series", pvd)
+    assert result.returncode == 7 and "snapshots[0].vy_m_s has 1 values" in result.stderr
