@@ -1,11 +1,51 @@
 #!/usr/bin/env bash
 # Reproduce a study end to end: build, then run the pipeline.
-#   pipeline/reproduce.sh          the paper study (configs/paper.yaml)
-#   pipeline/reproduce.sh quick    the small study of configs/quick.yaml
+#   pipeline/reproduce.sh                 the paper study (configs/paper.yaml)
+#   pipeline/reproduce.sh quick           the small study of configs/quick.yaml
+#   pipeline/reproduce.sh quick ARGS...   ARGS go to snakemake (e.g. -n, or a target file)
+# Safe to run again after the job was killed: a lock that no live Snakemake holds is removed
+# and the jobs the kill interrupted are re-run (--rerun-incomplete); finished jobs are kept.
+# BPMWAVE_SKIP_BOOTSTRAP=1 skips pipeline/bootstrap.sh (a machine already set up and built).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 config="${1:-paper}"
 [[ -f "configs/$config.yaml" ]] || { echo "error: no config configs/$config.yaml" >&2; exit 2; }
+shift $(( $# > 0 ? 1 : 0 ))
 
-pipeline/bootstrap.sh
-exec snakemake --cores 2 --configfile "configs/$config.yaml"
+# pid of a Snakemake process whose working directory is this one, if any: Snakemake runs in
+# its working directory (-d changes into it), and only such a process can hold its lock.
+live_snakemake_here() {
+    local here proc args
+    here=$(pwd -P)
+    for proc in /proc/[0-9]*; do
+        [[ "${proc#/proc/}" == "$$" ]] && continue
+        [[ "$(readlink "$proc/cwd" 2>/dev/null)" == "$here" ]] || continue
+        mapfile -d '' args < "$proc/cmdline" 2>/dev/null || continue
+        # /usr/bin/snakemake is a Python script: argv is "python3 /usr/bin/snakemake ..."
+        if [[ "${args[0]##*/}" == snakemake || "${args[1]:-}" == */snakemake ]]; then
+            echo "${proc#/proc/}"
+            return 0
+        fi
+    done
+    return 1
+}
+
+# After a kill (SIGKILL, OOM, a lost node) .snakemake/locks stays behind and every later run
+# refuses to start; remove it only when no Snakemake is running here (docs/recovery.md).
+recover_stale_lock() {
+    [[ -d .snakemake/locks ]] && [[ -n "$(ls -A .snakemake/locks)" ]] || return 0
+    local pid
+    if pid=$(live_snakemake_here); then
+        echo "error: .snakemake/locks is held by a running snakemake (pid $pid) in $(pwd -P);" \
+             "not starting a second one" >&2
+        exit 3
+    fi
+    echo "reproduce.sh: removing the stale lock .snakemake/locks left by a killed run" \
+         "(no snakemake is running in $(pwd -P)); interrupted jobs will be re-run" >&2
+    snakemake --unlock --cores 1 --configfile "configs/$config.yaml" >/dev/null
+}
+
+[[ "${BPMWAVE_SKIP_BOOTSTRAP:-0}" == 1 ]] || pipeline/bootstrap.sh
+recover_stale_lock
+# ARGS before --configfile, which would take every following word as a config file
+exec snakemake --cores 2 --rerun-incomplete "$@" --configfile "configs/$config.yaml"
