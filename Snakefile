@@ -9,6 +9,9 @@ from snakemake.utils import validate
 
 # Absolute so that `snakemake -d OTHER_DIR` still finds the default config and helpers.
 configfile: os.path.join(workflow.basedir, "configs/paper.yaml")
+# `snakemake --report results/<name>/snakemake-report.html`: the figures and tables marked
+# report(...) in the rules, with the captions of pipeline/report/
+report: "pipeline/report/workflow.rst"
 
 # Reject misspelt keys, wrong types and out-of-range values before any job is scheduled.
 validate(config, "pipeline/schema/config.schema.yaml")

@@ -6,7 +6,8 @@ rule figure_wave_speed_vs_frequency:
         script=os.path.join(REPO, "pipeline/figures/wave_speed_vs_frequency.py"),
         db=f"{RESULTS}/results.sqlite",
     output:
-        f"{RESULTS}/figures/wave_speed_vs_frequency.png",
+        report(f"{RESULTS}/figures/wave_speed_vs_frequency.png", caption="../report/figure.rst",
+               category="Wave speed and resolution"),
     log:
         f"{RESULTS}/figures/wave_speed_vs_frequency.log",
     resources:

@@ -8,7 +8,8 @@ rule figure_joint:
         helper=os.path.join(REPO, "pipeline/figures/joint_compress_data.py"),
         summary=f"{JOINT_DIR}/summary/summary.json",
     output:
-        f"{RESULTS}/figures/{{jfig}}.png",
+        report(f"{RESULTS}/figures/{{jfig}}.png", caption="../report/figure.rst",
+               category="Joint: waves"),
     wildcard_constraints:
         jfig="|".join(JOINT_FIGS),
     log:
@@ -26,7 +27,8 @@ rule figure_joint_static:
         helper=os.path.join(REPO, "pipeline/figures/joint_compress_data.py"),
         compress=f"{JOINT_DIR}/compress/result.json",
     output:
-        f"{RESULTS}/figures/{{sfig}}.png",
+        report(f"{RESULTS}/figures/{{sfig}}.png", caption="../report/figure.rst",
+               category="Joint: static"),
     wildcard_constraints:
         sfig="|".join(JOINT_STATIC_FIGS),
     log:
@@ -48,7 +50,8 @@ rule figure_joint_sections:
         params=f"{JOINT_DIR}/inject/{JOINT_STRESS[0]}/params.json",
         summary=f"{JOINT_DIR}/inject/{JOINT_STRESS[0]}/summary.json",
     output:
-        f"{RESULTS}/figures/fig10b_probe_sections.png",
+        report(f"{RESULTS}/figures/fig10b_probe_sections.png", caption="../report/figure.rst",
+               category="Joint: static"),
     log:
         f"{RESULTS}/figures/fig10b_probe_sections.log",
     resources:

@@ -6,7 +6,8 @@ rule figure_ddt_curves:
     input:
         script=os.path.join(REPO, "pipeline/figures/ddt_curves.py"),
     output:
-        f"{RESULTS}/figures/fig02_ddt_curves.png",
+        report(f"{RESULTS}/figures/fig02_ddt_curves.png", caption="../report/figure.rst",
+               category="Joint: waves"),
     log:
         f"{RESULTS}/figures/fig02_ddt_curves.log",
     resources:
@@ -21,7 +22,8 @@ rule figure_packing:
         script=os.path.join(REPO, "pipeline/figures/packing_map.py"),
         state=lambda w: f"{RESULTS}/packing/{ROCK_CASES[0]}/state.bin",
     output:
-        f"{RESULTS}/figures/fig03_packing.png",
+        report(f"{RESULTS}/figures/fig03_packing.png", caption="../report/figure.rst",
+               category="Synthetic rock"),
     log:
         f"{RESULTS}/figures/fig03_packing.log",
     resources:
@@ -49,7 +51,8 @@ rule report:
         figures=report_figures(),
         verification=verification_outputs(),  # its table, read from the summary
     output:
-        report=f"{RESULTS}/report.md",
+        report=report(f"{RESULTS}/report.md", caption="../report/report_md.rst",
+                      category="Reproduction report"),
         config=f"{RESULTS}/config.resolved.json",
     log:
         f"{RESULTS}/report.log",

@@ -150,7 +150,9 @@ rule resolution_tables:
         reports=expand(f"{RESULTS}/packing/{{case}}/report.json", case=CASES),
         summaries=expand(f"{RESULTS}/resolution/{{case}}/summary.json", case=CASES),
     output:
-        TABLES,
+        # the CSV tables in the Snakemake report; the .md and .json beside them are the same
+        [report(t, caption="../report/tables.rst", category="Tables") if t.endswith(".csv")
+         else t for t in TABLES],
     log:
         f"{RESULTS}/tables/log",
     params:
@@ -168,7 +170,8 @@ rule resolution_figure:
         summaries=expand(f"{RESULTS}/resolution/{{case}}/summary.json", case=CASES),
         reports=expand(f"{RESULTS}/packing/{{case}}/report.json", case=CASES),
     output:
-        f"{RESULTS}/figures/{{figure}}.png",
+        report(f"{RESULTS}/figures/{{figure}}.png", caption="../report/figure.rst",
+               category="Wave speed and resolution"),
     log:
         f"{RESULTS}/figures/{{figure}}.log",
     params:

@@ -49,7 +49,8 @@ rule figure_uniaxial:
         script=os.path.join(REPO, "pipeline/figures/uniaxial.py"),
         results=expand(f"{RESULTS}/uniaxial/{{case}}/result.json", case=ROCK_CASES),
     output:
-        f"{RESULTS}/figures/uniaxial.png",
+        report(f"{RESULTS}/figures/uniaxial.png", caption="../report/figure.rst",
+               category="Synthetic rock"),
     log:
         f"{RESULTS}/figures/uniaxial.log",
     resources:
