@@ -7,9 +7,10 @@ import xml.etree.ElementTree as ET
 import meshio
 import numpy as np
 import pytest
+import yaml
 
 import bpm_state
-from conftest import REPO
+from conftest import REPO, run_snakemake
 
 TOOL = REPO / "pipeline" / "export_vtk.py"
 REAL_PACKING = REPO / "build" / "bin" / "packing"
@@ -161,3 +162,22 @@ def test_wave_snapshots_become_a_point_series(tmp_path):
     path.write_text(json.dumps({"snapshots": [dict(snap, vy_m_s=[0.3])]}))
     result = export("--snapshots", path, "--series", pvd)
     assert result.returncode == 7 and "snapshots[0].vy_m_s has 1 values" in result.stderr
+
+
+def test_snakemake_target_is_on_request_only(tmp_path, write_yaml):
+    from test_pipeline import planned_jobs
+    fake = tmp_path / "bin"  # the plan only: executables that are never run
+    fake.mkdir()
+    for name in ("packing", "dynamic-inject", "extract-waves", "compress", "fit-ddt"):
+        (fake / name).write_text("#!/bin/sh\nexit 1\n")
+        (fake / name).chmod(0o755)
+    bins = write_yaml("bins.yaml", {"bin_dir": str(fake)})
+    quick = REPO / "configs" / "quick.yaml"
+    plan = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "export_vtk",
+                                      "--configfile", quick, bins).stdout)
+    stresses = len(yaml.safe_load(quick.read_text())["joint"]["stresses_Pa"])
+    assert {k: v for k, v in plan.items() if k.startswith("vtk_")} == {
+        "vtk_packing": 3, "vtk_joint_compress": 2, "vtk_joint_waves": stresses}
+    default = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", quick,
+                                         bins).stdout)
+    assert not [k for k in default if k.startswith("vtk_") or k == "export_vtk"]
