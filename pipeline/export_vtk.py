@@ -124,6 +124,10 @@ def replace_atomically(path, write):
         raise ExportError(EXIT_WRITE, f"{path}: cannot write: {e.strerror}") from None
     try:
         write(tmp)
+        # mkstemp makes the file private (0600); give it the mode a plain open() would
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     except OSError as e:
         raise ExportError(EXIT_WRITE, f"{path}: cannot write: {e.strerror}") from None
