@@ -15,14 +15,16 @@ shift $(( $# > 0 ? 1 : 0 ))
 # pid of a Snakemake process whose working directory is this one, if any: Snakemake runs in
 # its working directory (-d changes into it), and only such a process can hold its lock.
 live_snakemake_here() {
-    local here proc args
+    local here proc args first
     here=$(pwd -P)
     for proc in /proc/[0-9]*; do
         [[ "${proc#/proc/}" == "$$" ]] && continue
         [[ "$(readlink "$proc/cwd" 2>/dev/null)" == "$here" ]] || continue
-        mapfile -d '' args < "$proc/cmdline" 2>/dev/null || continue
+        # (2> first: the process may be gone by now, and its cmdline with it)
+        mapfile -d '' args 2>/dev/null < "$proc/cmdline" || continue
         # /usr/bin/snakemake is a Python script: argv is "python3 /usr/bin/snakemake ..."
-        if [[ "${args[0]##*/}" == snakemake || "${args[1]:-}" == */snakemake ]]; then
+        first="${args[0]:-}"
+        if [[ "${first##*/}" == snakemake || "${args[1]:-}" == */snakemake ]]; then
             echo "${proc#/proc/}"
             return 0
         fi
