@@ -85,7 +85,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 MpiDefault=none
 ReturnToService=2
-MinJobAge=600
+MinJobAge=65533
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
 PartitionName=local Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -119,7 +119,10 @@ start_slurm() {
 
 run_study() {  # $1: slurm or local
     local args=(--cores 2)
-    [[ "$1" == slurm ]] && args=(--profile "$repo/pipeline/profiles/slurm")
+    # one status check a second, not Snakemake's 0.03 for SLURM: jobs here are seconds long,
+    # and a slower poll lets finished jobs pile up (docs/slurm.md)
+    [[ "$1" == slurm ]] && args=(--profile "$repo/pipeline/profiles/slurm"
+                                 --max-status-checks-per-second 1)
     local start=$SECONDS
     if ! snakemake -s "$repo/Snakefile" -d "$work/$1" "${args[@]}" --configfile "${configs[@]}" \
             >"$work/$1.log" 2>&1; then
