@@ -137,15 +137,16 @@ compare_databases() {
     /usr/bin/python3 - "$work/slurm" "$work/local" <<'PY'
 import glob, sqlite3, sys
 # what a run measures of itself, not of the model: the only values allowed to differ
-TIMING = ("wall_time", "ns_per_particle_step")
+# (wall_time, wall_time_joint, wave_series_wall_time, ..., genesis_time, ns_per_particle_step)
+TIMING = "m.name LIKE '%wall_time%' OR m.name IN ('genesis_time', 'ns_per_particle_step')"
 def content(workdir):
     [db] = glob.glob(f"{workdir}/results/*/results.sqlite")
     con = sqlite3.connect(db)
     runs = con.execute("SELECT stage, case_name, param_hash, git_rev, status FROM runs "
                        "ORDER BY 1, 2").fetchall()
     metrics = con.execute("SELECT r.stage, r.case_name, m.name, m.value, m.unit FROM metrics m "
-                          "JOIN runs r USING (run_id) WHERE m.name NOT IN (?, ?) "
-                          "ORDER BY 1, 2, 3", TIMING).fetchall()
+                          f"JOIN runs r USING (run_id) WHERE NOT ({TIMING}) "
+                          "ORDER BY 1, 2, 3").fetchall()
     return runs, metrics
 (a_runs, a_metrics), (b_runs, b_metrics) = content(sys.argv[1]), content(sys.argv[2])
 differ = sorted(set(a_metrics) ^ set(b_metrics))
