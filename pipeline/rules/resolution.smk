@@ -122,6 +122,7 @@ rule calibration_speeds:
 rule resolution_summary:
     input:
         tool=os.path.join(REPO, "pipeline/resolution_tables.py"),
+        analysis=os.path.join(REPO, "pipeline/resolution_summary.py"),
         report=f"{RESULTS}/packing/{{case}}/report.json",
         inject=expand(f"{RESULTS}/inject/{{{{case}}}}/{{freq}}/params.json", freq=FREQS),
         waves=expand(f"{RESULTS}/waves/{{{{case}}}}/{{freq}}/waves.json", freq=FREQS),
