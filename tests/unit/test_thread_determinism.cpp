@@ -11,8 +11,12 @@
 
 #include <omp.h>
 
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -132,7 +136,22 @@ ChainRun chain(int threads, const bpm::Model* rock) {
 
 }  // namespace
 
+// By default idle threads spin at the barriers; on a machine whose cores
+// are busy a 2-thread run was then some 10x slower than one thread (measured
+// 155-250 against 2,000 steps/s in the compression). libgomp reads
+// OMP_WAIT_POLICY when it loads, so the test reruns itself with passive
+// waiting, which changes when a thread sleeps, not what it computes.
 TEST(ThreadDeterminism, GenesisJointCompressionAndWaveDoNotDependOnThreads) {
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  if (!policy || std::string(policy) != "PASSIVE") {
+    const auto self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string cmd = "OMP_WAIT_POLICY=PASSIVE '" + self +
+                            "' --gtest_filter=ThreadDeterminism.GenesisJointCompressionAndWaveDoNot"
+                            "DependOnThreads";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the passive-waiting rerun failed";
+    return;
+  }
   const ChainRun one = chain(1, nullptr);
   // the specimen is cut into several chunks, so two threads share the sweep
   ASSERT_GE(one.chunks, 2u) << one.balls << " balls";
