@@ -11,8 +11,9 @@
 //   c_s(free)   = sqrt(3 (kn + ks) / (2 pi rho)),        lattice_cs's value;
 // with every rotation held the springs also see the rotation,
 //   c_s(locked) = sqrt((3 kn + 9 ks) / (2 pi rho)),      25 % faster here.
-// The first is checked against the arrival of the S pulse between two
-// heights; the second tells a wrong formula apart.
+// The first is checked against the bonds' energy (extrapolated to a wide
+// lattice) and against the arrival of the S pulse between two heights
+// (extrapolated likewise); the second tells a wrong formula apart.
 //
 // Reflection: the dashpot's impedance against the column's, derived and
 // measured below (HexagonalSWaveReflectionFollowsTheColumnImpedance).
@@ -33,8 +34,6 @@ namespace {
 using namespace bpm;
 
 constexpr double kR = 0.665e-3, kKn = 6.2e10, kKs = 2.48e10, kRho = 3438.0;
-// (2 n + 1) r wide: rows of n balls, the even rows touching the left side,
-// the odd the right, so every row has one side ball held in y
 constexpr double kHeight = 0.4;                   // m, the absorbing column
 constexpr double kProbeHeight = 0.15;             // m above the bottom
 constexpr double kFarHeight = 0.35;               // m, the second speed section
@@ -140,6 +139,8 @@ struct Column {
   LongWave long_wave;
 };
 
+// A column (2 n + 1) r wide: rows of n balls, the even rows touching the
+// left side, the odd the right, so every row has one side ball held in y.
 Column run_columns(int balls_per_row) {
   const double width = (2.0 * balls_per_row + 1.0) * kR;
   const double cs = lattice_cs("hexagonal", kKn, kKs, kRho);
