@@ -153,6 +153,7 @@ TEST(ThreadDeterminism, GenesisJointCompressionAndWaveDoNotDependOnThreads) {
     return;
   }
   const ChainRun one = chain(1, nullptr);
+  std::printf("jointed specimen: %zu balls, %zu chunks\n", one.balls, one.chunks);
   // the specimen is cut into several chunks, so two threads share the sweep
   ASSERT_GE(one.chunks, 2u) << one.balls << " balls";
   ASSERT_GE(one.balls, 2u * bpm::detail::kChunkParticles);
