@@ -25,9 +25,12 @@
 // (x0.8), 10.6 % (x1.2), 10.9 % (x1.5), 13.9 % (x2): a mismatch of ~1.3x in
 // impedance, and ~10 % that no single dashpot absorbs. Holding the strip's
 // rotation (15.0 %) or dropping its normal dashpot (15.6 %) changes little.
-// A 30 mm column reflects 10.5 %. Candidates not yet examined: the strip
-// (1.5 ball layers, all at half mass, where the chain's end ball is one
-// layer), and a column mode that is not uniform across the width.
+// A 30 mm column reflects 10.5 %. Not the strip's mass either: it is 1.5
+// ball layers, all at half mass where the chain's end ball is one layer,
+// but giving it back its full mass reflects 16.7 %. Not yet examined: a
+// reflected field that is not uniform across the width (modes of the
+// column other than the plane one, made at the rough cut), and whether the
+// lag speed is the speed that sets the impedance.
 #include <gtest/gtest.h>
 
 #include <cmath>
