@@ -30,7 +30,10 @@
 // but giving it back its full mass reflects 16.7 %. Not yet examined: a
 // reflected field that is not uniform across the width (modes of the
 // column other than the plane one, made at the rough cut), and whether the
-// lag speed is the speed that sets the impedance.
+// lag speed is the speed that sets the impedance. With every rotation held
+// (same columns, the dashpot at that run's lag speed, 3,257 m/s against
+// 2,118 free) the top reflects 5.4 %: the free rotations triple the
+// reflection, and a third of it is there without them.
 #include <gtest/gtest.h>
 
 #include <cmath>
