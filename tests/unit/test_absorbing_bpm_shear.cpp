@@ -33,7 +33,8 @@
 // lag speed is the speed that sets the impedance. With every rotation held
 // (same columns, the dashpot at that run's lag speed, 3,257 m/s against
 // 2,118 free) the top reflects 5.4 %: the free rotations triple the
-// reflection, and a third of it is there without them.
+// reflection, and a third of it is there without them. At 25 kHz (free
+// rotation) it is 11.6 %: it falls far more slowly than theta^2.
 #include <gtest/gtest.h>
 
 #include <cmath>
