@@ -7,19 +7,7 @@ PACKAGES=(cmake ninja-build g++ libeigen3-dev libfftw3-dev nlohmann-json3-dev li
           libgtest-dev libbenchmark-dev libcli11-dev snakemake python3-matplotlib python3-numpy
           python3-jsonschema python3-yaml python3-pytest python3-meshio sqlite3)
 
-missing=()
-for package in "${PACKAGES[@]}"; do
-    status=$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)
-    [[ "$status" == installed ]] || missing+=("$package")
-done
-
-if ((${#missing[@]})); then
-    echo "bootstrap: installing ${missing[*]}" >&2
-    sudo=""
-    [[ $(id -u) -eq 0 ]] || sudo="sudo"
-    $sudo apt-get update
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
-fi
+pipeline/install_packages.sh bootstrap "${PACKAGES[@]}"
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2

@@ -21,18 +21,7 @@ done
 
 # Only this script needs them, so they are not in bootstrap.sh's list.
 PACKAGES=(slurmctld slurmd slurm-client munge)
-missing=()
-for package in "${PACKAGES[@]}"; do
-    status=$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)
-    [[ "$status" == installed ]] || missing+=("$package")
-done
-if ((${#missing[@]})); then
-    echo "slurm_local_test: installing ${missing[*]}" >&2
-    sudo=""
-    [[ $(id -u) -eq 0 ]] || sudo="sudo"
-    $sudo apt-get update
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
-fi
+"$repo/pipeline/install_packages.sh" slurm_local_test "${PACKAGES[@]}"
 
 work=$(mktemp -d /tmp/bpmwave-slurm.XXXXXX)
 echo "slurm_local_test: working in $work" >&2

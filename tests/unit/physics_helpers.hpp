@@ -1,6 +1,7 @@
 // Small helpers shared by the physics unit tests (collision, energy,
 // absorbing boundary, wave speed, timestep) and the BPM tests (genesis, uniaxial, joint).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <omp.h>
@@ -13,6 +14,20 @@
 #include "bpm/model.hpp"
 
 namespace bpm::test {
+
+// Largest |v| of a record, and largest |a - b| of two records of one length.
+inline double max_abs(const std::vector<double>& v) {
+  double a = 0.0;
+  for (double x : v) a = std::max(a, std::abs(x));
+  return a;
+}
+
+inline double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
+  return d;
+}
+
 
 // Runs the enclosed code on one OpenMP thread and restores the previous
 // setting. For models below 2 x 4096 balls the stepper has a single chunk,

@@ -38,6 +38,8 @@
 namespace {
 
 using namespace bpm;
+using bpm::test::max_abs;
+using bpm::test::max_abs_difference;
 
 // The paper's rectangular packing (Table 1), with ks = kn/2.5 for the S wave.
 constexpr double kR = 0.665e-3, kKn = 6.2e10, kKs = 2.48e10, kRho = 3438.0;
@@ -110,18 +112,6 @@ ColumnRun run_column(double height, Wave wave, Top top_kind, long n_steps) {
     r.v.push_back(wave == Wave::P ? p.vy[probe] : p.vx[probe]);
   }
   return r;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double a = 0.0;
-  for (double x : v) a = std::max(a, std::abs(x));
-  return a;
-}
-
-double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0.0;
-  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
-  return d;
 }
 
 void check_absorption(Wave wave) {

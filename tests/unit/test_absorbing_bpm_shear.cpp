@@ -51,6 +51,8 @@
 namespace {
 
 using namespace bpm;
+using bpm::test::max_abs;
+using bpm::test::max_abs_difference;
 
 constexpr double kWidth = 0.015, kTall = 0.4, kHeight = 0.2;  // m
 constexpr double kProbe = 0.1, kFar = 0.25;                    // m above the bottom
@@ -134,12 +136,6 @@ std::vector<double> minus(const std::vector<double>& a, const std::vector<double
   std::vector<double> d(a.size());
   for (std::size_t n = 0; n < a.size(); ++n) d[n] = a[n] - b[n];
   return d;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double a = 0.0;
-  for (double x : v) a = std::max(a, std::abs(x));
-  return a;
 }
 
 }  // namespace

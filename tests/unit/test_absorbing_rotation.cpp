@@ -32,6 +32,8 @@
 namespace {
 
 using namespace bpm;
+using bpm::test::max_abs;
+using bpm::test::max_abs_difference;
 
 constexpr double kR = 0.665e-3, kKn = 6.2e10, kKs = 2.48e10, kRho = 3438.0;
 constexpr double kHeight = 0.4;                   // m, the absorbing column
@@ -120,18 +122,6 @@ Record run_hex(double width, double height, Top top_kind, long n_steps) {
     r.far.push_back(p.vx[far]);
   }
   return r;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double a = 0.0;
-  for (double x : v) a = std::max(a, std::abs(x));
-  return a;
-}
-
-double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0.0;
-  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
-  return d;
 }
 
 struct Column {
