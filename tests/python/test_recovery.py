@@ -71,6 +71,13 @@ def kill_mid_way(root):
         assert process.poll() is None, "the run ended before it could be killed"
         assert time.monotonic() < deadline, "no injection finished in time"
         time.sleep(0.05)
+    # and then while a job runs: Snakemake marks a job's outputs incomplete from its start to
+    # its end, and between two jobs nothing is marked (each injection sleeps 1 s first)
+    incomplete = root / ".snakemake" / "incomplete"
+    while not (incomplete.is_dir() and list(incomplete.iterdir())):
+        assert process.poll() is None, "the run ended before it could be killed"
+        assert time.monotonic() < deadline, "no job was running to be killed"
+        time.sleep(0.01)
     os.killpg(process.pid, signal.SIGKILL)
     process.communicate()
     assert not (results / "results.sqlite").exists(), "killed too late: nothing to recover"
