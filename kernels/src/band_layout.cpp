@@ -13,7 +13,7 @@ constexpr std::uint32_t kNearOffset = 8;
 
 void reorder(Contacts& c, const std::vector<std::size_t>& order) {
   Contacts sorted;
-  for (auto k : order) sorted.push(c.i[k], c.j[k], c.shear_force[k], c.bonded[k], c.law[k]);
+  for (auto k : order) sorted.push_from(c, k);
   c = std::move(sorted);
 }
 

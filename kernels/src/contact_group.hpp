@@ -10,6 +10,8 @@
 #pragma once
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
+#include <utility>
 
 #include "bpm/laws.hpp"
 #include "contact_kernel.hpp"
@@ -17,6 +19,17 @@
 #include "contact_staging.hpp"
 
 namespace bpm::detail {
+
+// The eight-lane paths are compiled for one law type. A second law with the
+// kLanePaths flag would need them to become templates over the law.
+using LaneLaw = LinearBondedLaw;
+template <std::size_t... I>
+constexpr bool lanes_only_for_lane_law(std::index_sequence<I...>) {
+  return ((!std::variant_alternative_t<I, ContactLaw>::kLanePaths ||
+           std::is_same_v<std::variant_alternative_t<I, ContactLaw>, LaneLaw>) && ...);
+}
+static_assert(lanes_only_for_lane_law(std::make_index_sequence<kLawCount>{}),
+              "a law with kLanePaths other than the lane paths' law");
 
 // q[base + off[l]] for the eight lanes.
 [[gnu::always_inline]] inline Lanes window_load(const double* q, std::uint32_t base,

@@ -24,11 +24,11 @@ using BallState = BallStateT<double>;
 
 // One contact between balls a (= i) and b (= j), given their states: the
 // geometry of the contact, then the law, then the forces in the global
-// frame. The history (shear, bonded) is updated in place.
+// frame. The history is updated in place.
 template <class Law, class T, class M>
 [[gnu::always_inline]] inline PairForceT<T> pair_force(const Law& law, const BallStateT<T>& a,
                                                        const BallStateT<T>& b, double dt,
-                                                       T& shear, M& bonded) {
+                                                       ContactHistoryT<T, M>& h) {
   const T dx = b.x - a.x, dy = b.y - a.y;
   const T d = lane_sqrt(dx * dx + dy * dy);
   const T inv_d = 1.0 / d;
@@ -37,22 +37,32 @@ template <class Law, class T, class M>
   const T li = a.radius - 0.5 * u, lj = b.radius - 0.5 * u;  // centre to contact point
   // relative velocity of j w.r.t. i at the contact point, along t = (-ny, nx)
   const T vt = -(b.vx - a.vx) * ny + (b.vy - a.vy) * nx - b.omega * lj - a.omega * li;
-  const ContactGeometryT<T> g{u, a.radius < b.radius ? a.radius : b.radius, vt, dt};
-  const auto r = law.force(g, ContactHistoryT<T, M>{shear, bonded});
-  shear = r.next.shear_force;
-  bonded = r.next.bonded;
-  const T fs = r.next.shear_force, fn = r.normal_force;
-  return {-fn * nx - fs * ny, -fn * ny + fs * nx, li * fs, lj * fs};
+  ContactGeometryT<T> g{u, a.radius < b.radius ? a.radius : b.radius, vt, dt};
+  if constexpr (Law::kCarriesBond) {  // only these laws read the rates
+    g.normal_rate = -((b.vx - a.vx) * nx + (b.vy - a.vy) * ny);
+    g.rotation_rate = b.omega - a.omega;
+  }
+  const auto r = law.force(g, h);
+  h = r.next;
+  const T fs = r.shear_force, fn = r.normal_force;
+  PairForceT<T> f{-fn * nx - fs * ny, -fn * ny + fs * nx, li * fs, lj * fs};
+  if constexpr (Law::kCarriesBond) {
+    f.mi -= r.moment;
+    f.mj += r.moment;
+  }
+  return f;
 }
 
-// One stored contact: the bond flag is a byte in the contact list.
-template <class Law>
-[[gnu::always_inline]] inline PairForce pair_force(const Law& law, const BallState& a,
-                                                   const BallState& b, double dt, double& shear,
-                                                   std::uint8_t& bonded) {
-  bool bond = bonded != 0;
-  const PairForce f = pair_force(law, a, b, dt, shear, bond);
-  bonded = bond;
+// The lane paths keep the shear force and the bond flag in registers.
+template <class Law, class T, class M>
+[[gnu::always_inline]] inline PairForceT<T> pair_force(const Law& law, const BallStateT<T>& a,
+                                                       const BallStateT<T>& b, double dt,
+                                                       T& shear, M& bonded) {
+  static_assert(!Law::kCarriesBond, "the lane paths carry no bond slots");
+  ContactHistoryT<T, M> h{shear, bonded};
+  const PairForceT<T> f = pair_force(law, a, b, dt, h);
+  shear = h.shear_force;
+  bonded = h.bonded;
   return f;
 }
 
@@ -63,22 +73,30 @@ struct ContactKernel {
   const std::uint8_t* law_id;
   double* shear;
   std::uint8_t* bonded;
+  std::array<double*, kBondSlots> bond;
   const ContactLaw* laws;
   double dt;
 
   BallState ball(std::uint32_t q) const {
     return {x[q], y[q], vx[q], vy[q], omega[q], radius[q]};
   }
-  // Contact k between balls i and cj[k], with a known law type.
+  // Contact k between balls i and cj[k], with a known law type: its history
+  // from the contact list, and back.
   template <class Law>
   PairForce eval(const Law& law, std::uint32_t i, std::size_t k) const {
-    return pair_force(law, ball(i), ball(cj[k]), dt, shear[k], bonded[k]);
+    ContactHistory h{shear[k], bonded[k] != 0};
+    if constexpr (Law::kCarriesBond)
+      for (int s = 0; s < kBondSlots; ++s) h.bond[s] = bond[s][k];
+    const PairForce f = pair_force(law, ball(i), ball(cj[k]), dt, h);
+    shear[k] = h.shear_force;
+    bonded[k] = h.bonded;
+    if constexpr (Law::kCarriesBond)
+      for (int s = 0; s < kBondSlots; ++s) bond[s][k] = h.bond[s];
+    return f;
   }
   // Any law, chosen per contact from the law table.
   PairForce operator()(std::uint32_t i, std::size_t k) const {
-    const ContactLaw& law = laws[law_id[k]];
-    if (const auto* linear = std::get_if<LinearBondedLaw>(&law)) return eval(*linear, i, k);
-    return eval(std::get<JointBilinearLaw>(law), i, k);
+    return std::visit([&](const auto& law) { return eval(law, i, k); }, laws[law_id[k]]);
   }
 };
 

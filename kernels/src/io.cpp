@@ -135,6 +135,14 @@ void write_json_atomically(const std::string& path, const json& j) {
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
+// The bond arrays are in the file only when a law of the model reads them,
+// so the files of models without one keep their layout (io.hpp).
+static bool carries_bond(const std::vector<ContactLaw>& laws) {
+  for (const auto& law : laws)
+    if (law_carries_bond(law)) return true;
+  return false;
+}
+
 void save_state(const std::string& path, const Model& m) {
   json meta = {{"groups", m.groups.names}, {"laws", json::array()},
                {"pair_rules", json::array()}, {"model", m.meta}};
@@ -150,6 +158,8 @@ void save_state(const std::string& path, const Model& m) {
   w.array(p.radius); w.array(p.mass); w.array(p.inertia);
   w.array(p.groups); w.array(p.id);
   w.array(c.i); w.array(c.j); w.array(c.shear_force); w.array(c.bonded); w.array(c.law);
+  if (carries_bond(m.laws))
+    for (const auto& slot : c.bond) w.array(slot);
   write_file_atomically(path, pack("BPMSTATE", kStateVersion, p.size(), c.size(), w.bytes));
 }
 
@@ -181,6 +191,10 @@ Model load_state(const std::string& path) {
   auto& c = m.contacts;
   r.array(c.i, nc); r.array(c.j, nc); r.array(c.shear_force, nc);
   r.array(c.bonded, nc); r.array(c.law, nc);
+  for (auto& slot : c.bond) {
+    if (carries_bond(m.laws)) r.array(slot, nc);
+    else slot.assign(nc, 0.0);
+  }
   if (r.pos != payload.size()) throw InputError("'" + path + "' has trailing bytes");
   for (std::size_t k = 0; k < nc; ++k)
     if (c.i[k] >= n || c.j[k] >= n || c.i[k] >= c.j[k] || c.law[k] >= m.laws.size())

@@ -1,46 +1,67 @@
+// The registry's generated functions: each loops over the alternatives of
+// ContactLaw at compile time, so no law is named here.
 #include "bpm/laws.hpp"
+
+#include <utility>
 
 namespace bpm {
 
-LinearBondedLaw::Params LinearBondedLaw::Params::from_json(const json& j) {
-  return {require_positive(j, "kn_N_per_m"), require_number(j, "ks_N_per_m", 0.0),
-          require_number(j, "friction", 0.0), require_number(j, "bond_normal_strength_N", 0.0),
-          require_number(j, "bond_shear_strength_N", 0.0)};
+namespace {
+
+template <std::size_t... I>
+std::array<const char*, kLawCount> names(std::index_sequence<I...>) {
+  return {std::variant_alternative_t<I, ContactLaw>::kName...};
 }
 
-JointBilinearLaw::Params JointBilinearLaw::Params::from_json(const json& j) {
-  return {require_positive(j, "kn_N_per_m"), require_number(j, "ks_N_per_m", 0.0),
-          require_positive(j, "d_ki", 1.0),  require_positive(j, "d_kf", 1.0),
-          require_number(j, "d_radius", 0.0), require_number(j, "friction", 0.0)};
+template <std::size_t I = 0>
+ContactLaw parse(const std::string& name, const json& params) {
+  if constexpr (I == kLawCount) {
+    std::string known;
+    for (const char* n : law_names()) known += (known.empty() ? "" : ", ") + std::string(n);
+    throw InputError("unknown contact law '" + name + "' (known: " + known + ")");
+  } else {
+    using Law = std::variant_alternative_t<I, ContactLaw>;
+    if (name == Law::kName) return Law{Law::Params::from_json(params)};
+    return parse<I + 1>(name, params);
+  }
 }
 
-const std::array<LawEntry, 2> kLawTable = {{
-    {"linear_bonded", [](const json& j) -> ContactLaw {
-       return LinearBondedLaw{LinearBondedLaw::Params::from_json(j)};
-     }},
-    {"joint_bilinear", [](const json& j) -> ContactLaw {
-       return JointBilinearLaw{JointBilinearLaw::Params::from_json(j)};
-     }},
-}};
+}  // namespace
 
-ContactLaw make_law(const std::string& name, const json& params) {
-  for (const auto& e : kLawTable)
-    if (name == e.name) return e.from_json(params);
-  throw InputError("unknown contact law '" + name + "' (known: linear_bonded, joint_bilinear)");
+std::array<const char*, kLawCount> law_names() {
+  return names(std::make_index_sequence<kLawCount>{});
 }
 
-std::string law_name(const ContactLaw& law) { return kLawTable[law.index()].name; }
+ContactLaw make_law(const std::string& name, const json& params) { return parse(name, params); }
+
+std::string law_name(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return std::string(l.kName); }, law);
+}
 
 json law_to_json(const ContactLaw& law) {
-  if (const auto* l = std::get_if<LinearBondedLaw>(&law))
-    return {{"law", "linear_bonded"},         {"kn_N_per_m", l->p.kn},
-            {"ks_N_per_m", l->p.ks},          {"friction", l->p.friction},
-            {"bond_normal_strength_N", l->p.bond_normal_strength},
-            {"bond_shear_strength_N", l->p.bond_shear_strength}};
-  const auto& jl = std::get<JointBilinearLaw>(law);
-  return {{"law", "joint_bilinear"}, {"kn_N_per_m", jl.p.kn}, {"ks_N_per_m", jl.p.ks},
-          {"d_ki", jl.p.d_ki},       {"d_kf", jl.p.d_kf},     {"d_radius", jl.p.d_radius},
-          {"friction", jl.p.friction}};
+  return std::visit(
+      [](const auto& l) {
+        json j = l.p.to_json();
+        j["law"] = l.kName;
+        return j;
+      },
+      law);
+}
+
+StiffnessBound law_stiffness(const ContactLaw& law, double r_min) {
+  return std::visit([r_min](const auto& l) { return l.stiffness(r_min); }, law);
+}
+
+bool law_uses_lanes(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return l.kLanePaths; }, law);
+}
+
+bool law_carries_bond(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return l.kCarriesBond; }, law);
+}
+
+double law_stored_energy(const ContactLaw& law, const ContactGeometry& g, const ContactHistory& h) {
+  return std::visit([&](const auto& l) { return l.stored_energy(g, h); }, law);
 }
 
 }  // namespace bpm

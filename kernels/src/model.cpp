@@ -42,7 +42,7 @@ void remove_particles(Model& m, const std::vector<char>& keep) {
   const auto& c = m.contacts;
   for (std::size_t k = 0; k < c.size(); ++k)
     if (keep[c.i[k]] && keep[c.j[k]])
-      kept.push(new_index[c.i[k]], new_index[c.j[k]], c.shear_force[k], c.bonded[k], c.law[k]);
+      kept.push_from(c, k, new_index[c.i[k]], new_index[c.j[k]]);
   m.contacts = std::move(kept);
   m.particles.compact(keep);
 }
@@ -101,13 +101,11 @@ static StiffnessSums stiffness_sums(const Model& m) {
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto i = c.i[k], j = c.j[k];
     if (!c.bonded[k] && overlap_of(p, i, j) <= 0.0) continue;
-    const auto& law = m.laws[c.law[k]];
-    const double kn = std::visit([](const auto& l) { return l.max_normal_stiffness(); }, law);
-    const double ks = std::visit([](const auto& l) { return l.max_shear_stiffness(); }, law);
-    s.translation[i] += kn + ks;
-    s.translation[j] += kn + ks;
-    s.rotation[i] += ks * p.radius[i] * p.radius[i];
-    s.rotation[j] += ks * p.radius[j] * p.radius[j];
+    const auto b = law_stiffness(m.laws[c.law[k]], std::min(p.radius[i], p.radius[j]));
+    s.translation[i] += b.normal + b.shear;
+    s.translation[j] += b.normal + b.shear;
+    s.rotation[i] += b.shear * p.radius[i] * p.radius[i] + b.rotation;
+    s.rotation[j] += b.shear * p.radius[j] * p.radius[j] + b.rotation;
   }
   return s;
 }
@@ -146,22 +144,6 @@ double kinetic_energy(const Particles& p) {
   return e;
 }
 
-static double normal_energy(const ContactLaw& law, double u, double r_min, bool bonded) {
-  if (const auto* l = std::get_if<LinearBondedLaw>(&law))
-    return (u > 0.0 || bonded) ? 0.5 * l->p.kn * u * u : 0.0;
-  const auto& j = std::get<JointBilinearLaw>(law).p;
-  if (u <= 0.0) return 0.0;
-  const double us = j.d_radius * r_min, ki = j.d_ki * j.kn, kf = j.d_kf * j.kn;
-  if (u <= us) return 0.5 * ki * u * u;
-  return 0.5 * ki * us * us + ki * us * (u - us) + 0.5 * kf * (u - us) * (u - us);
-}
-
-static double current_shear_stiffness(const ContactLaw& law, double u, double r_min) {
-  if (const auto* l = std::get_if<LinearBondedLaw>(&law)) return l->p.ks;
-  const auto& j = std::get<JointBilinearLaw>(law).p;
-  return j.ks * (u > j.d_radius * r_min ? j.d_kf : j.d_ki);
-}
-
 double spring_energy(const Model& m) {
   const auto& p = m.particles;
   const auto& c = m.contacts;
@@ -170,10 +152,9 @@ double spring_energy(const Model& m) {
     const auto i = c.i[k], j = c.j[k];
     const double u = overlap_of(p, i, j);
     const double r_min = std::min(p.radius[i], p.radius[j]);
-    const auto& law = m.laws[c.law[k]];
-    e += normal_energy(law, u, r_min, c.bonded[k]);
-    const double ks = current_shear_stiffness(law, u, r_min);
-    if (ks > 0.0) e += 0.5 * c.shear_force[k] * c.shear_force[k] / ks;
+    ContactHistory h{c.shear_force[k], c.bonded[k] != 0};
+    for (int s = 0; s < kBondSlots; ++s) h.bond[s] = c.bond[s][k];
+    e += law_stored_energy(m.laws[c.law[k]], {u, r_min, 0.0, 0.0}, h);
   }
   return e;
 }

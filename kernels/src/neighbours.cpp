@@ -87,7 +87,7 @@ void update_contacts(Model& m, double skin) {
     std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
       return c.i[a] != c.i[b] ? c.i[a] < c.i[b] : c.j[a] < c.j[b];
     });
-    for (auto k : idx) old.push(c.i[k], c.j[k], c.shear_force[k], c.bonded[k], c.law[k]);
+    for (auto k : idx) old.push_from(c, k);
   }
   Contacts& c = m.contacts;
   c.clear();
@@ -99,16 +99,16 @@ void update_contacts(Model& m, double skin) {
     const auto k = key(i, j);
     // old bonded contacts that the search no longer finds are kept: they hold tension
     for (; a < old.size() && key(old.i[a], old.j[a]) < k; ++a)
-      if (old.bonded[a]) c.push(old.i[a], old.j[a], old.shear_force[a], 1, old.law[a]);
+      if (old.bonded[a]) c.push_from(old, a);
     if (a < old.size() && key(old.i[a], old.j[a]) == k) {
-      c.push(i, j, old.shear_force[a], old.bonded[a], old.law[a]);
+      c.push_from(old, a, i, j);
       ++a;
     } else {
       c.push(i, j, 0.0, 0, m.law_for_pair(i, j));
     }
   }
   for (; a < old.size(); ++a)
-    if (old.bonded[a]) c.push(old.i[a], old.j[a], old.shear_force[a], 1, old.law[a]);
+    if (old.bonded[a]) c.push_from(old, a);
 }
 
 std::vector<std::uint32_t> spatial_sort(Model& m, double row_height) {
@@ -141,7 +141,7 @@ std::vector<std::uint32_t> spatial_sort(Model& m, double row_height) {
     return c.i[a] != c.i[b] ? c.i[a] < c.i[b] : c.j[a] < c.j[b];
   });
   Contacts sorted;
-  for (auto k : idx) sorted.push(c.i[k], c.j[k], c.shear_force[k], c.bonded[k], c.law[k]);
+  for (auto k : idx) sorted.push_from(c, k);
   c = std::move(sorted);
   return order;
 }

@@ -17,10 +17,10 @@ void scale_for_static(Model& m, double dt) {
   // scale_densities leaves a ball without contacts alone: mark them first
   std::fill(p.inv_mass.begin(), p.inv_mass.end(), -1.0);
   scale_densities(m, margin);
-  const double k = std::visit([](const auto& l) { return l.max_normal_stiffness() + l.max_shear_stiffness(); },
-                              m.laws.at(0));
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.inv_mass[i] >= 0.0) continue;  // scaled already
+    const auto b = law_stiffness(m.laws.at(0), p.radius[i]);
+    const double k = b.normal + b.shear;
     p.inv_mass[i] = 1.0 / (k * margin * margin);
     p.inv_inertia[i] = 1.0 / (k * p.radius[i] * p.radius[i] * margin * margin);
   }

@@ -78,7 +78,7 @@ void Stepper::step() {
 // so the path taken changes no bit. Returns the sum of |contact force| (N)
 // when measure is set.
 static double band_forces(const detail::ContactKernel& kernel, const detail::BallArrays& balls,
-                          const LinearBondedLaw* linear, const std::uint32_t* ci,
+                          const detail::LaneLaw* linear, const std::uint32_t* ci,
                           const detail::WindowGroup* groups, std::uint32_t k0, std::uint32_t nk,
                           detail::Accumulators acc, bool measure) {
   using namespace detail;
@@ -169,11 +169,14 @@ void Stepper::compute_forces_and_advance() {
   const detail::ContactKernel kernel{p.x.data(),       p.y.data(),     p.vx.data(),
                                      p.vy.data(),      p.omega.data(), p.radius.data(),
                                      c.j.data(),       c.law.data(),   c.shear_force.data(),
-                                     c.bonded.data(),  m_.laws.data(), s_.dt};
+                                     c.bonded.data(),
+                                     {c.bond[0].data(), c.bond[1].data(), c.bond[2].data()},
+                                     m_.laws.data(),   s_.dt};
   const detail::BallArrays balls{{p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
                                   p.omega.data(), p.radius.data()}};
   const detail::Accumulators acc = acc_;
-  const auto* linear_law = std::get_if<LinearBondedLaw>(&m_.laws[0]);
+  // the lane paths' law: law 0 when its flag allows them (stepper_setup.cpp)
+  const auto* linear_law = std::get_if<detail::LaneLaw>(&m_.laws[0]);
   const double dt = s_.dt, alpha = s_.local_damping;
   const bool measure = measure_;
   const std::uint8_t* boundary = b_.is_boundary.data();

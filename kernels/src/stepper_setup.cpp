@@ -45,8 +45,9 @@ void Stepper::contacts_changed() { layout(); }
 void Stepper::layout() {
   const auto& p = m_.particles;
   auto& c = m_.contacts;
-  // Bands whose contacts all use one linear law take the vectorized paths.
-  const bool law0_linear = std::holds_alternative<LinearBondedLaw>(m_.laws[0]);
+  // Bands whose contacts all use law 0 take the eight-lane paths when that
+  // law's flag allows them (bpm/laws/contact.hpp).
+  const bool law0_linear = law_uses_lanes(m_.laws[0]);
   layout_ = std::make_unique<detail::BandLayout>(
       detail::make_band_layout(c, static_cast<std::uint32_t>(p.size()), law0_linear));
   const auto& L = *layout_;

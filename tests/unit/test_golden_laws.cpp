@@ -46,19 +46,31 @@ bpm::json read(const fs::path& p) {
          << std::abs(expected - actual) / scale << ")";
 }
 
+// A case's geometry and history; the keys after bonded_in are read only by
+// laws that carry a bond, and are absent (zero) in the other tables.
+std::pair<bpm::ContactGeometry, bpm::ContactHistory> inputs_of(const bpm::json& c) {
+  bpm::ContactGeometry g{c.at("overlap_m"), c.at("r_min_m"), c.at("shear_rate_m_s"), c.at("dt_s")};
+  g.normal_rate = c.value("normal_rate_m_s", 0.0);
+  g.rotation_rate = c.value("rotation_rate_rad_s", 0.0);
+  bpm::ContactHistory h{c.at("shear_force_in_N"), c.at("bonded_in")};
+  if (c.contains("bond_in"))
+    for (int s = 0; s < bpm::kBondSlots; ++s) h.bond[s] = c.at("bond_in").at(s);
+  return {g, h};
+}
+
 }  // namespace
 
 TEST(GoldenLaws, EveryLawInTheTableHasAGoldenFile) {
   std::set<std::string> files;
   for (const auto& p : golden_files()) files.insert(p.stem().string());
-  for (const auto& entry : bpm::kLawTable)
-    EXPECT_TRUE(files.count(entry.name)) << "no golden table " << BPM_GOLDEN_DIR << "/"
-                                         << entry.name << ".json";
+  for (const char* name : bpm::law_names())
+    EXPECT_TRUE(files.count(name)) << "no golden table " << BPM_GOLDEN_DIR << "/"
+                                         << name << ".json";
 }
 
 TEST(GoldenLaws, ForcesMatchTheTables) {
   const auto files = golden_files();
-  ASSERT_GE(files.size(), bpm::kLawTable.size());
+  ASSERT_GE(files.size(), bpm::kLawCount);
   for (const auto& path : files) {
     SCOPED_TRACE(path.string());
     const auto table = read(path);
@@ -70,13 +82,27 @@ TEST(GoldenLaws, ForcesMatchTheTables) {
     ASSERT_GE(cases.size(), 10u);
     for (const auto& c : cases) {
       SCOPED_TRACE(c.value("what", std::string("?")));
-      const bpm::ContactGeometry g{c.at("overlap_m"), c.at("r_min_m"), c.at("shear_rate_m_s"),
-                                   c.at("dt_s")};
-      const bpm::ContactHistory h{c.at("shear_force_in_N"), c.at("bonded_in")};
+      const auto [g, h] = inputs_of(c);
       const auto r = std::visit([&](const auto& l) { return l.force(g, h); }, law);
       EXPECT_TRUE(close(c.at("normal_force_N"), r.normal_force)) << "normal force";
       EXPECT_TRUE(close(c.at("shear_force_N"), r.next.shear_force)) << "shear force";
       EXPECT_EQ(c.at("bonded").get<bool>(), r.next.bonded) << "bond state";
+      // the further outputs of laws that carry a bond (bpm/laws/contact.hpp)
+      const double applied = c.value("applied_shear_force_N", double(c.at("shear_force_N")));
+      EXPECT_TRUE(close(applied, r.shear_force)) << "applied shear force";
+      EXPECT_TRUE(close(c.value("moment_N_m", 0.0), r.moment)) << "moment";
+      if (c.contains("bond"))
+        for (int s = 0; s < bpm::kBondSlots; ++s)
+          EXPECT_TRUE(close(c.at("bond").at(s), r.next.bond[s])) << "bond slot " << s;
+      if (c.contains("stored_energy_J"))
+        EXPECT_TRUE(close(c.at("stored_energy_J"), bpm::law_stored_energy(law, g, r.next)))
+            << "stored energy";
+    }
+    // a table that names its regimes must have a case in each
+    for (const auto& regime : table.value("regimes", bpm::json::array())) {
+      bool found = false;
+      for (const auto& c : cases) found = found || c.value("regime", std::string()) == regime;
+      EXPECT_TRUE(found) << "no case in regime " << regime;
     }
   }
 }

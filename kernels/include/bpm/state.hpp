@@ -3,6 +3,7 @@
 // Disks are 2D with unit thickness t = 1 m, so mass m = rho*pi*r^2*t and
 // moment of inertia I = m*r^2/2. All quantities are SI (m, kg, s, N, rad).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +12,9 @@ namespace bpm {
 
 inline constexpr double kThickness = 1.0;  // m, out-of-plane disk thickness
 inline constexpr double kPi = 3.14159265358979323846;
+// Per-contact history slots beyond the shear force, for the laws that carry
+// more (the parallel bond: its normal force, shear force and moment).
+inline constexpr int kBondSlots = 3;
 
 // Named group bits live in a per-particle mask; the names are in GroupNames.
 using GroupMask = std::uint32_t;
@@ -49,11 +53,17 @@ struct Contacts {
   std::vector<double> shear_force;  // N, component on i along t = (-ny, nx)
   std::vector<std::uint8_t> bonded; // 1 while a contact bond is intact
   std::vector<std::uint8_t> law;    // index into the law table of the model
+  // Law-defined history (bpm/laws/contact.hpp), zero when a contact forms;
+  // only the laws with kCarriesBond read it.
+  std::array<std::vector<double>, kBondSlots> bond;
 
   std::size_t size() const { return i.size(); }
   void clear();
-  void push(std::uint32_t a, std::uint32_t b, double fs, std::uint8_t bond,
+  void push(std::uint32_t a, std::uint32_t b, double fs, std::uint8_t bond_flag,
             std::uint8_t law_id);
+  // Contact k of `from`, with all its history, between balls a and b.
+  void push_from(const Contacts& from, std::size_t k, std::uint32_t a, std::uint32_t b);
+  void push_from(const Contacts& from, std::size_t k) { push_from(from, k, from.i[k], from.j[k]); }
 };
 
 struct GroupNames {
