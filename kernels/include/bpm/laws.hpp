@@ -11,10 +11,11 @@
 
 #include "bpm/laws/joint_bilinear.hpp"
 #include "bpm/laws/linear_bonded.hpp"
+#include "bpm/laws/parallel_bond.hpp"
 
 namespace bpm {
 
-using ContactLaw = std::variant<LinearBondedLaw, JointBilinearLaw>;
+using ContactLaw = std::variant<LinearBondedLaw, JointBilinearLaw, ParallelBondLaw>;
 
 inline constexpr std::size_t kLawCount = std::variant_size_v<ContactLaw>;
 
