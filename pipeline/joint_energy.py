@@ -19,33 +19,12 @@ horizontal share is an upper bound of the S flux by c_s / c_p (about 0.6).
 import argparse
 import json
 import os
-import struct
 import sys
 
 import numpy as np
 
-HEADER = struct.Struct("<8sIIQQQQ")  # magic, version, header bytes, channels, samples, payload, checksum
-TRACE_VERSION = 1
-
-
-def load_traces(path):
-    """A BPMTRACE file (kernels/src/io.cpp): header, JSON metadata, then the channels."""
-    with open(path, "rb") as handle:
-        raw = handle.read()
-    magic, version, header_bytes, channels, samples, _, _ = HEADER.unpack_from(raw)
-    if magic != b"BPMTRACE" or version != TRACE_VERSION:
-        raise ValueError(f"{path}: not a version-{TRACE_VERSION} BPMTRACE file")
-    (length,) = struct.unpack_from("<Q", raw, header_bytes)
-    start = header_bytes + 8
-    meta = json.loads(raw[start:start + length])
-    data = np.frombuffer(raw, dtype="<f8", offset=start + length).reshape(channels, samples)
-    return meta, data
-
-
-def probes(meta, data, section, component):
-    names = meta["names"]
-    n = len(meta["meta"]["sections"][section]["ball_ids"])
-    return np.array([data[names.index(f"s{section}p{k}_{component}")] for k in range(n)])
+# the record reader, shared with the other analyses of probe records
+from bpm_traces import load_traces, probes  # noqa: F401
 
 
 def window(t, centre, period):

@@ -5,6 +5,7 @@
 rule joint_energy:
     input:
         script=os.path.join(REPO, "pipeline/joint_energy.py"),
+        reader=os.path.join(REPO, "pipeline/bpm_traces.py"),  # its record reader: a change re-runs
         traces=expand(f"{JOINT_DIR}/inject/{{jstress}}/traces.bin", jstress=JOINT_STRESS),
         reference=expand(f"{JOINT_DIR}/inject/{{jstress}}/reference.bin", jstress=JOINT_STRESS),
         params=expand(f"{JOINT_DIR}/inject/{{jstress}}/params.json", jstress=JOINT_STRESS),
