@@ -35,6 +35,7 @@ wildcard_constraints:
 include: "pipeline/rules/packing.smk"
 include: "pipeline/rules/waves.smk"
 include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
+include: "pipeline/rules/speed_estimators.smk"  # after resolution.smk, before database.smk
 include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint_series.smk"  # the frequency series' runs (joint.smk's summary reads them)
@@ -51,6 +52,7 @@ rule all:
         f"{RESULTS}/results.sqlite",
         f"{RESULTS}/figures/wave_speed_vs_frequency.png",
         resolution_outputs(),  # Figs. 11-15, Table 1 and the c_p / lambda/d table
+        speed_estimator_outputs(),  # c_p by six travel-time estimators (speed_estimators.smk)
         rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled
         joint_outputs(),  # Figs. 16-21: waves across the compressed joint (joint.smk)
         verification_outputs(),  # absorbing top and linear-interface DDT (verification.smk)

@@ -22,6 +22,8 @@ from stage_runner import param_hash, write_text_atomic  # noqa: E402
 import verification_params  # noqa: E402
 from report_joint import joint_rows  # noqa: E402
 from report_rows import at_most, near, row, text_row, within  # noqa: E402
+from report_speed_estimators import speed_estimator_section  # noqa: E402
+from resolution_tables import PAPER  # noqa: E402
 
 # (file stem, caption). Figures the study did not make are listed as missing.
 FIGURES = [
@@ -41,6 +43,8 @@ FIGURES = [
     ("fig14_amplitude_decay", "Fig. 14: peak amplitude decay along the model"),
     ("fig15_amplitude_loss", "Fig. 15: peak-amplitude loss against wavelength / diameter"),
     ("wave_speed_vs_frequency", "Sect. 2.11: c_p against frequency with the analytic speeds"),
+    ("speed_estimators", "Sect. 2.12: c_p against frequency by six travel-time estimators, with "
+     "the analytic long-wave speeds and the paper's values"),
     ("fig16_velocity_vectors", "Fig. 16: velocity vectors at the joint"),
     ("fig17_waveforms", "Fig. 17: input, reflected and transmitted waveforms"),
     ("fig18_reflected_spectra", "Fig. 18: reflected spectra against stress"),
@@ -53,8 +57,9 @@ FIGURES = [
      "wavelength / contact spacing"),
 ]
 
-PAPER_C_P = {"bpm": 4191.0, "rectangular": 4819.0, "hexa_kn_ks": 6279.0, "hexa_kn_2.5ks": 5750.0}
-PAPER_LOD = {"bpm": 82.0, "rectangular": 24.0, "hexa_kn_ks": 31.0, "hexa_kn_2.5ks": 42.0}
+# the paper's numbers, from its one table (pipeline/resolution_tables.py)
+PAPER_C_P = {case: p["c_p_m_s"] for case, p in PAPER.items()}
+PAPER_LOD = {case: p["lambda_over_d_5pct"] for case, p in PAPER.items()}
 
 
 def metrics_of(con, stage):
@@ -85,14 +90,16 @@ def wave_rows(res):
             # sign and size": the size is judged, the sign gets a row of its own
             ok = near(d, 0.0, 0.06)
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
-                            "+3 %", "changes by a few % (|Δ| ≤ 6 %)", ok, "{:+.2f} %"))
+                            f"{100 * PAPER[case]['dispersion_5_200kHz']:+g} %",
+                            "changes by a few % (|Δ| ≤ 6 %)", ok, "{:+.2f} %"))
             rows.append(text_row(f"dispersion sign {case}",
                                  None if d is None else ("rises" if d > 0 else "falls"),
                                  "rises", "the paper's sign", None if d is None else d > 0))
         else:
             ok = near(d, 0.0, 0.015)
             rows.append(row(f"dispersion {case} ({band})", None if d is None else 100 * d,
-                            "≤ 1 %", "change within ±1.5 %", ok, "{:+.2f} %"))
+                            f"≤ {100 * PAPER[case]['dispersion_at_most']:g} %",
+                            "change within ±1.5 %", ok, "{:+.2f} %"))
         lod = m.get("lambda_over_d_5pct")
         rows.append(row(f"λ/d at 5 % loss, {case}", lod, f"{PAPER_LOD[case]:g}", "±25 %",
                         within(lod, PAPER_LOD[case], 0.25), "{:.1f}"))
@@ -206,6 +213,7 @@ def build(results, config):
     out += ["", "### Verification (no paper needed; pipeline/rules/verification.smk)", ""]
     out += table(verification_rows(os.path.join(results, "verification", "summary",
                                                  "summary.json")))
+    out += speed_estimator_section(os.path.join(results, "tables"))
     out += ["", "## Figures", ""]
     for stem, caption in FIGURES:
         path = os.path.join(results, "figures", f"{stem}.png")

@@ -19,28 +19,34 @@ The definitions of the summary are in pipeline/resolution_summary.py.
 import argparse
 import csv
 import glob
+import io
 import json
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stage_runner import write_json_atomic  # noqa: E402
+from stage_runner import write_json_atomic, write_text_atomic  # noqa: E402
 # the summary's analysis, re-exported for the tests and the figure scripts
 from resolution_summary import (SPEED_AGREEMENT, measurable, segment_speeds,  # noqa: E402,F401
                                 summarise, threshold_crossing)
 
-# Paper values (Resende et al. 2010, Table 1 and Sect. 2.11-2.13; docs/paper.md).
+# Paper values (Resende et al. 2010, Table 1 and Sect. 2.11-2.13; docs/paper.md), the one
+# table the report, the tables and the summaries take them from. Dispersion: the change of
+# c_p from 5 to 200 kHz, "around 3 %" for the BPM and "topping at about 1 %" for the others.
 PAPER = {
     "bpm": {"label": "BPM (unorganised)", "c_p_m_s": 4191.0, "lambda_over_d_5pct": 82.0,
             "n_particles": 34773, "porosity": 0.143, "radius_mm": "0.50-0.83",
-            "rho_ball_kg_m3": 3150.0},
+            "rho_ball_kg_m3": 3150.0, "dispersion_5_200kHz": 0.03},
     "rectangular": {"label": "Rectangular", "c_p_m_s": 4819.0, "lambda_over_d_5pct": 24.0,
-                    "porosity": 0.215, "radius_mm": "0.665", "rho_ball_kg_m3": 3438.0},
+                    "porosity": 0.215, "radius_mm": "0.665", "rho_ball_kg_m3": 3438.0,
+                    "dispersion_at_most": 0.01},
     "hexa_kn_ks": {"label": "Hexa kn=ks", "c_p_m_s": 6279.0, "lambda_over_d_5pct": 31.0,
-                   "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0},
+                   "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0,
+                   "dispersion_at_most": 0.01},
     "hexa_kn_2.5ks": {"label": "Hexa kn=2.5ks", "c_p_m_s": 5750.0, "lambda_over_d_5pct": 42.0,
-                      "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0},
+                      "porosity": 0.0931, "radius_mm": "0.665", "rho_ball_kg_m3": 2977.0,
+                      "dispersion_at_most": 0.01},
 }
 
 
@@ -82,19 +88,19 @@ def fmt(value, digits=0, percent=False):
 def write_table(out_dir, stem, columns, rows, note):
     """rows: list of dicts keyed by column; writes stem.md, stem.csv, stem.json."""
     os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, stem + ".csv"), "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=[c for c, _ in columns])
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({c: row["raw"].get(c) for c, _ in columns})
+    text = io.StringIO(newline="")
+    writer = csv.DictWriter(text, fieldnames=[c for c, _ in columns])
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({c: row["raw"].get(c) for c, _ in columns})
+    write_text_atomic(os.path.join(out_dir, stem + ".csv"), text.getvalue())
     write_json_atomic(os.path.join(out_dir, stem + ".json"),
                       {"note": note, "rows": [row["raw"] for row in rows]})
     lines = [note, "", "| " + " | ".join(h for _, h in columns) + " |",
              "|" + "---|" * len(columns)]
     for row in rows:
         lines.append("| " + " | ".join(str(row["text"].get(c, "")) for c, _ in columns) + " |")
-    with open(os.path.join(out_dir, stem + ".md"), "w") as handle:
-        handle.write("\n".join(lines) + "\n")
+    write_text_atomic(os.path.join(out_dir, stem + ".md"), "\n".join(lines) + "\n")
 
 
 def tables(results_dir, out_dir):

@@ -13,9 +13,10 @@ h their nominal heights as extract-waves takes them. The travel time comes from
   xcorr          the cross-correlation lags of the mean records against the reference
                  section's (extract-waves' speed_xcorr_m_s);
   phase          the phase of the two mean records' cross-spectrum at the central frequency.
-Definitions and known biases: docs/speed_estimators.md. The result's "metrics" list goes
-into run.json (stage "speed_estimators") and the results database. A bad input stops the
-script with one line naming the file and what is wrong, before anything is written.
+Definitions and known biases: docs/speed_estimators.md. The result's "metrics" list
+(c_p_by_<estimator>, ...) goes into run.json (stage "speed_estimators") and the results
+database. A bad input stops the script with one line naming the file and what is wrong,
+before anything is written.
 """
 import argparse
 import json
@@ -212,16 +213,18 @@ def estimate(params_path, traces_path, waves_path=None):
         "distance_m": distance, "probe_distance_m": probe_distance,
         "estimators": {name: {"travel_time_s": times[name], "c_p_m_s": speeds[name]}
                        for name in times},
+        "estimator_order": list(times),  # the keys above are sorted on writing
         **phase,
     }
     # a travel time <= 0 gives no speed: such an estimate is left out of the metrics
-    metrics = [metric(f"c_p_{name}", c, "m/s") for name, c in speeds.items() if c is not None]
+    # "c_p_by_": apart from the waves stage's c_p_peak and c_p_xcorr, which (a) and (d) repeat
+    metrics = [metric(f"c_p_by_{name}", c, "m/s") for name, c in speeds.items() if c is not None]
     metrics.append(metric("phase_residual", phase["phase_residual_rad"], "rad"))
     if probe_distance is not None:
         metrics.append(metric("probe_distance_ratio", probe_distance / distance, "1"))
     if waves_path:
         result["extract_waves"] = agreement(waves_path, speeds)
-        metrics += [metric(f"c_p_{name}_minus_waves", d, "m/s")
+        metrics += [metric(f"c_p_by_{name}_minus_waves", d, "m/s")
                     for name, d in result["extract_waves"].items()]
     result["metrics"] = metrics
     return result

@@ -207,6 +207,16 @@ def extract_params(config):
     }
 
 
+# Onset picking at these fractions of the section's peak (docs/speed_estimators.md#onset-picking).
+ONSET_FRACTIONS = [0.1, 0.2]
+
+
+def speed_estimator_params(config):
+    """speed_estimators.py: the extraction's two speed sections and reference, and the onsets."""
+    return {**{k: v for k, v in extract_params(config).items() if k != "mode"},
+            "onset_fractions": list(ONSET_FRACTIONS)}
+
+
 def check_consistency(config):
     """Cross-key checks a JSON schema cannot express; raise naming the offending key."""
     spec, w = config["specimen"], config["waves"]

@@ -38,7 +38,8 @@ def report_figures():
                f"{RESULTS}/figures/fig02_ddt_curves.png"]
     if ROCK_CASES:
         figures.append(f"{RESULTS}/figures/fig03_packing.png")
-    return figures + resolution_outputs() + rock_outputs() + joint_outputs()
+    return (figures + resolution_outputs() + speed_estimator_outputs() + rock_outputs()
+            + joint_outputs())
 
 
 rule report:
@@ -46,7 +47,9 @@ rule report:
         script=os.path.join(REPO, "pipeline/report.py"),
         # the modules it imports: a change to one re-writes the report
         modules=[os.path.join(REPO, f"pipeline/{m}.py")
-                 for m in ("report_rows", "report_joint", "joint_summary", "verification_params")],
+                 for m in ("report_rows", "report_joint", "joint_summary", "verification_params",
+                           "report_speed_estimators", "resolution_tables",
+                           "resolution_summary")],
         db=f"{RESULTS}/results.sqlite",
         figures=report_figures(),
         verification=verification_outputs(),  # its table, read from the summary

@@ -4,11 +4,13 @@
 Installed under the names packing, dynamic-inject and extract-waves; it
 behaves by the name it is called as. It honours the same command-line and
 output contract (required params fields, a top-level "metrics" list in every
-JSON result) but does no mechanics: its numbers are simple closed forms.
+JSON result) but does no mechanics: its numbers are simple closed forms, and its
+probe records one Ricker pulse passing the sections at a closed-form speed.
 """
 import json
 import math
 import os
+import struct
 import sys
 
 REQUIRED = {
@@ -20,6 +22,45 @@ REQUIRED = {
                        "record_every"],
     "extract-waves": ["mode", "speed_sections", "reference_section"],
 }
+
+
+def stub_speed(inject):
+    """The stand-in's P speed: slight dispersion so the figure has a visible trend."""
+    return inject["absorb_cp_m_s"] * (1 - 0.01 * inject["frequency_Hz"] / 40000)
+
+
+def write_traces(path, params):
+    """A BPMTRACE file (pipeline/bpm_traces.py) whose probes record one Ricker pulse passing
+    every section at the stand-in's speed; the parameters ride along in the metadata."""
+    f, c = params["frequency_Hz"], stub_speed(params)
+    dt = params["dt_s"] * params["record_every"]
+    n = int(params["duration_s"] / dt)
+    names, channels, sections = [], [], []
+    for s, h in enumerate(params["sections_m"]):
+        t0 = params["shift_periods"] / f + h / c
+        a2 = [(math.pi * f * ((k + 0.5) * dt - t0)) ** 2 for k in range(n)]
+        pulse = [params["amplitude_m_s"] * (1 - 2 * a) * math.exp(-a) for a in a2]
+        for p in range(params["probes_per_section"]):
+            names += [f"s{s}p{p}_vy", f"s{s}p{p}_vx"]
+            channels += [pulse, [0.0] * n]
+        sections.append({"height_m": h, "probe_height_m": h,
+                         "ball_ids": list(range(params["probes_per_section"]))})
+    meta = {"names": names, "t0_s": 0.5 * dt, "dt_s": dt,
+            "meta": {"sections": sections, "frequency_Hz": f, "stub_params": params}}
+    text = json.dumps(meta).encode()
+    payload = struct.pack("<Q", len(text)) + text + b"".join(
+        struct.pack(f"<{n}d", *ch) for ch in channels)
+    with open(path + ".tmp", "wb") as handle:  # the checksum is left 0: a stand-in's file
+        handle.write(struct.pack("<8sIIQQQQ", b"BPMTRACE", 1, 48, len(names), n,
+                                 len(payload), 0) + payload)
+    os.replace(path + ".tmp", path)
+
+
+def read_traces_params(path):
+    with open(path, "rb") as handle:
+        raw = handle.read()
+    (length,) = struct.unpack_from("<Q", raw, 48)
+    return json.loads(raw[56:56 + length])["meta"]["stub_params"]
 
 
 def options(argv):
@@ -82,17 +123,14 @@ def main():
     elif name == "dynamic-inject":
         with open(opts["state"]) as handle:
             json.load(handle)
-        with open(opts["traces"], "w") as handle:
-            json.dump(params, handle)
+        write_traces(opts["traces"], params)
         steps = params["duration_s"] / params["dt_s"]
         write_json(opts["summary"], {"metrics": [
             {"name": "steps", "value": steps, "unit": "1"},
             {"name": "wall_time", "value": 0.01, "unit": "s"}]})
     else:
-        with open(opts["traces"]) as handle:
-            inject = json.load(handle)
-        # Slight dispersion so the figure has a visible trend.
-        c_p = inject["absorb_cp_m_s"] * (1 - 0.01 * inject["frequency_Hz"] / 40000)
+        inject = read_traces_params(opts["traces"])
+        c_p = stub_speed(inject)
         sections = inject["sections_m"]
         # Loss grows with frequency, so lambda/d at 5 % loss is defined.
         loss = 0.05 * inject["frequency_Hz"] / 40000

@@ -30,9 +30,10 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
     # and so has the verification (verification.smk)
     stages = {k: v for k, v in stages.items()
               if not k.startswith(("joint_", "verif"))}
-    # plus one "resolution" summary per packing (resolution.smk)
+    # plus one "resolution" summary per packing (resolution.smk) and the six speed estimators
+    # of every wave run (speed_estimators.smk)
     assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
-                      "resolution": n_cases}
+                      "resolution": n_cases, "speed_estimators": n_cases * n_freqs}
     assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
     speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
     assert speeds == n_cases * n_freqs
@@ -65,7 +66,10 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
     assert planned_jobs(plan.stdout) == {"all": 1, "database": 1, "extract": 3 * len(QUICK_FREQS),
                                          "figure_wave_speed_vs_frequency": 1,
                                          "resolution_summary": 3, "resolution_tables": 1,
-                                         "resolution_figure": 5, "report": 1}
+                                         "resolution_figure": 5, "report": 1,
+                                         "speed_estimators": 3 * len(QUICK_FREQS),
+                                         "speed_estimator_tables": 1,
+                                         "figure_speed_estimators": 1}
 
     # A specimen change re-runs everything downstream of the packings.
     taller = write_yaml("taller.yaml", {"specimen": {"height_m": 0.25}})

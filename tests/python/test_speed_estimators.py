@@ -184,8 +184,8 @@ def test_script_writes_the_same_bytes_twice_and_compares_with_extract_waves(tmp_
     assert again.returncode == 0 and out.read_bytes() == text
     result = json.loads(text)
     names = {m["name"] for m in result["metrics"]}
-    assert {"c_p_peak", "c_p_xcorr", "c_p_phase", "c_p_onset_10pct", "c_p_peak_minus_waves",
-            "probe_distance_ratio"} <= names
+    assert {"c_p_by_peak", "c_p_by_xcorr", "c_p_by_phase", "c_p_by_onset_10pct",
+            "c_p_by_peak_minus_waves", "probe_distance_ratio"} <= names
     c_peak = result["estimators"]["peak"]["c_p_m_s"]
     assert result["extract_waves"]["peak"] == pytest.approx(c_peak - 4800.0)
 
