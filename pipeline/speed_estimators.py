@@ -57,7 +57,8 @@ def parabola_vertex(left, centre, right):
 
 
 def peak(v):
-    """Fractional sample index and value of the maximum (extract-waves' find_peak).
+    """Fractional sample index and value of the maximum (extract-waves' find_peak;
+    docs/speed_estimators.md#peak-of-the-mean-trace).
 
     A maximum on the first or last sample means the pulse is cut off by the record.
     """
@@ -81,7 +82,8 @@ def onset(v, fraction):
 
 def xcorr_lag(a, b):
     """Lag (samples) of b behind a at their cross-correlation's maximum, refined by a
-    parabola; zero-padded FFTs so that nothing wraps around (extract-waves' xcorr_lag)."""
+    parabola; zero-padded FFTs so that nothing wraps around (extract-waves' xcorr_lag;
+    docs/speed_estimators.md#cross-correlation)."""
     m = 1
     while m < 2 * max(len(a), len(b)):
         m <<= 1
@@ -156,6 +158,7 @@ def section_records(path, meta, data, section):
 def travel_times(records, reference, fractions, frequency, dt):
     """{estimator: travel time (s)} between the two sections' records (probes x samples)."""
     means = [r.mean(axis=0) for r in records]
+    # per ball: each probe's own peak (docs/speed_estimators.md#mean-of-the-per-ball-peaks)
     times = {"peak": (peak(means[1])[0] - peak(means[0])[0]) * dt,
              "peak_per_ball": (np.mean([peak(v)[0] for v in records[1]])
                                - np.mean([peak(v)[0] for v in records[0]])) * dt}
@@ -171,7 +174,8 @@ def travel_times(records, reference, fractions, frequency, dt):
 
 
 def geometry(meta, a, b):
-    """Nominal distance between the sections, and that between their probe balls (if known)."""
+    """Nominal distance between the sections (extract-waves' divisor), and that between their
+    probe balls if the record knows it (docs/speed_estimators.md#section-distance)."""
     sections = meta["meta"]["sections"]
     distance = sections[b]["height_m"] - sections[a]["height_m"]
     probe = [sections[k].get("probe_height_m") for k in (a, b)]

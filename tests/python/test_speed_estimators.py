@@ -138,7 +138,8 @@ def test_dispersive_chain_phase_velocity_and_peak_group_velocity(tmp_path):
     assert out["phase"]["c_p_m_s"] == pytest.approx(c_phase, rel=1e-9)
     # Peak: to first order in the dispersive phase phi(omega) = (k - omega / C0) L, the
     # peak of a pulse of spectrum A(omega), even in time, moves by
-    #   dt = integral(A omega phi) / integral(A omega^2)        (docs/speed_estimators.md)
+    #   dt = integral(A omega phi) / integral(A omega^2)
+    # (docs/speed_estimators.md#peak-of-the-mean-trace)
     # which for k = omega / C0 + beta omega^3 and a Ricker is 2.5 beta omega0^2 L: the group
     # delay at sqrt(5/6) f. The terms left out are smaller by about phi at the far section
     # (0.025 here); allow that fraction of the shift, plus the parabola's sampling error.
