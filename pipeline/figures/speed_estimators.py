@@ -82,14 +82,12 @@ def panel(ax, case, p):
         shown.append(p["c_p_analytic_m_s"])
     pad = 0.05 * (max(shown) - min(shown))
     ax.set_ylim(min(shown) - pad, max(shown) + pad)
-    if hidden:
-        ax.text(0.02, 0.02, "off the axis: " + "; ".join(hidden), transform=ax.transAxes,
-                fontsize=6, va="bottom")
     ax.set_xscale("log")
     frequencies = sorted({x / 1e3 for curve in p["curves"].values() for x, _ in curve})
     ax.set_xticks(frequencies, [f"{x:g}" for x in frequencies])
     ax.minorticks_off()
-    ax.set_title(case, fontsize=10)
+    # what is off the axis goes under the title, where no legend or curve can hide it
+    ax.set_title(case + ("\noff the axis: " + "; ".join(hidden) if hidden else ""), fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=6, loc="best")
 
