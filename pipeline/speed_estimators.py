@@ -144,6 +144,8 @@ def section_records(path, meta, data, section):
     if not 0 <= section < len(sections):
         raise InputProblem(path, f"has no section {section} (it records {len(sections)}; "
                                  "see the params' speed_sections and reference_section)")
+    if "height_m" not in sections[section]:
+        raise InputProblem(path, f"section {section} lacks 'height_m'")
     names = set(meta.get("names", []))
     for k in range(len(sections[section].get("ball_ids", []))):
         if f"s{section}p{k}_vy" not in names:
@@ -155,22 +157,34 @@ def section_records(path, meta, data, section):
     return records
 
 
-def travel_times(records, reference, fractions, frequency, dt):
-    """{estimator: travel time (s)} between the two sections' records (probes x samples)."""
+def in_section(section, pick, *args):
+    """pick(*args), a ShortRecord from it naming the section."""
+    try:
+        return pick(*args)
+    except ShortRecord as err:
+        raise ShortRecord(f"section {section}'s record {err}") from None
+
+
+def travel_times(sections, records, reference, fractions, frequency, dt):
+    """{estimator: travel time (s)} between the records (probes x samples) of the two
+    `sections`, and the phase's diagnostics; `reference` is the reference section's
+    (index, mean record)."""
     means = [r.mean(axis=0) for r in records]
+    arrival = lambda pick, *args: [in_section(s, pick, v, *args) for s, v in zip(sections, means)]
+    times = {"peak": np.diff([k for k, _ in arrival(peak)])[0] * dt}
     # per ball: each probe's own peak (docs/speed_estimators.md#mean-of-the-per-ball-peaks)
-    times = {"peak": (peak(means[1])[0] - peak(means[0])[0]) * dt,
-             "peak_per_ball": (np.mean([peak(v)[0] for v in records[1]])
-                               - np.mean([peak(v)[0] for v in records[0]])) * dt}
+    per_ball = [np.mean([in_section(s, peak, v)[0] for v in r]) for s, r in zip(sections, records)]
+    times["peak_per_ball"] = (per_ball[1] - per_ball[0]) * dt
     for q in fractions:
-        times[f"onset_{100 * q:.0f}pct"] = (onset(means[1], q) - onset(means[0], q)) * dt
+        times[f"onset_{100 * q:.0f}pct"] = np.diff(arrival(onset, q))[0] * dt
     # as extract-waves: both arrivals anchored at the reference section's peak
-    anchor = peak(reference)[0] * dt
-    arrival = [anchor + xcorr_lag(reference, v) * dt for v in means]
-    times["xcorr"] = arrival[1] - arrival[0]
+    anchor = in_section(reference[0], peak, reference[1])[0] * dt
+    lags = [xcorr_lag(reference[1], v) for v in means]
+    times["xcorr"] = (anchor + lags[1] * dt) - (anchor + lags[0] * dt)
     times["phase"], phase_difference, residual = phase_travel_time(
         means[0], means[1], frequency, dt, times["xcorr"])
-    return times, {"phase_difference_rad": phase_difference, "phase_residual_rad": residual}
+    return ({k: float(t) for k, t in times.items()},
+            {"phase_difference_rad": phase_difference, "phase_residual_rad": residual})
 
 
 def geometry(meta, a, b):
@@ -187,51 +201,61 @@ def metric(name, value, unit):
     return {"name": name, "value": value, "unit": unit}
 
 
+def read_traces(path):
+    """(metadata, channels) of a record, with the two numbers the estimators need checked."""
+    try:
+        meta, data = load_traces(path)
+    except OSError as err:
+        raise InputProblem(path, f"cannot read: {err.strerror}") from None
+    except ValueError as err:
+        raise InputProblem(path, str(err).removeprefix(f"{path}: ")) from None
+    for where, key in ((meta.get("meta", {}), "frequency_Hz"), (meta, "dt_s")):
+        if not isinstance(where.get(key), (int, float)) or where[key] <= 0:
+            raise InputProblem(path, f"metadata lacks a positive '{key}'")
+    return meta, data
+
+
 def estimate(params_path, traces_path, waves_path=None):
     """The whole result of one run: travel times, speeds, phase diagnostics and metrics."""
     params = read_json(params_path)
     check_params(params_path, params)
-    try:
-        meta, data = load_traces(traces_path)
-    except OSError as err:
-        raise InputProblem(traces_path, f"cannot read: {err.strerror}") from None
-    except ValueError as err:
-        raise InputProblem(traces_path, str(err).removeprefix(f"{traces_path}: ")) from None
-    frequency = meta.get("meta", {}).get("frequency_Hz")
-    if not frequency or frequency <= 0:
-        raise InputProblem(traces_path, "metadata lacks a positive meta.frequency_Hz")
-    a, b = params["speed_sections"]
-    ref = params["reference_section"]
+    meta, data = read_traces(traces_path)
+    (a, b), ref = params["speed_sections"], params["reference_section"]
     records = [section_records(traces_path, meta, data, k) for k in (a, b)]
-    reference = section_records(traces_path, meta, data, ref).mean(axis=0)
+    reference = (ref, section_records(traces_path, meta, data, ref).mean(axis=0))
     try:
-        times, phase = travel_times(records, reference, params["onset_fractions"],
-                                    frequency, meta["dt_s"])
+        times, phase = travel_times((a, b), records, reference, params["onset_fractions"],
+                                    meta["meta"]["frequency_Hz"], meta["dt_s"])
     except ShortRecord as err:
-        raise InputProblem(traces_path, f"a record of section {a}, {b} or {ref} {err}: "
-                                        "it does not hold the whole pulse") from None
+        raise InputProblem(traces_path, f"{err}: it does not hold the whole pulse") from None
     distance, probe_distance = geometry(meta, a, b)
     speeds = {name: distance / t if t > 0 else None for name, t in times.items()}
     result = {
-        "frequency_Hz": float(frequency), "speed_sections": [a, b], "reference_section": ref,
-        "distance_m": distance, "probe_distance_m": probe_distance,
+        "frequency_Hz": float(meta["meta"]["frequency_Hz"]), "speed_sections": [a, b],
+        "reference_section": ref, "distance_m": distance, "probe_distance_m": probe_distance,
         "estimators": {name: {"travel_time_s": times[name], "c_p_m_s": speeds[name]}
                        for name in times},
         "estimator_order": list(times),  # the keys above are sorted on writing
         **phase,
     }
-    # a travel time <= 0 gives no speed: such an estimate is left out of the metrics
-    # "c_p_by_": apart from the waves stage's c_p_peak and c_p_xcorr, which (a) and (d) repeat
-    metrics = [metric(f"c_p_by_{name}", c, "m/s") for name, c in speeds.items() if c is not None]
-    metrics.append(metric("phase_residual", phase["phase_residual_rad"], "rad"))
-    if probe_distance is not None:
-        metrics.append(metric("probe_distance_ratio", probe_distance / distance, "1"))
     if waves_path:
         result["extract_waves"] = agreement(waves_path, speeds)
-        metrics += [metric(f"c_p_by_{name}_minus_waves", d, "m/s")
-                    for name, d in result["extract_waves"].items()]
-    result["metrics"] = metrics
+    result["metrics"] = metrics_of(result)
     return result
+
+
+def metrics_of(result):
+    """The run's metrics. "c_p_by_" keeps them apart from the waves stage's c_p_peak and
+    c_p_xcorr, which two of them repeat; a travel time <= 0 gives no speed and no metric."""
+    speeds = {name: result["estimators"][name]["c_p_m_s"] for name in result["estimator_order"]}
+    metrics = [metric(f"c_p_by_{name}", c, "m/s") for name, c in speeds.items() if c is not None]
+    metrics.append(metric("phase_residual", result["phase_residual_rad"], "rad"))
+    if result["probe_distance_m"] is not None:
+        metrics.append(metric("probe_distance_ratio",
+                              result["probe_distance_m"] / result["distance_m"], "1"))
+    metrics += [metric(f"c_p_by_{name}_minus_waves", d, "m/s")
+                for name, d in result.get("extract_waves", {}).items()]
+    return metrics
 
 
 def agreement(waves_path, speeds):

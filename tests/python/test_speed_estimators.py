@@ -199,7 +199,8 @@ def bad_inputs(tmp_path):
     params = write_params(tmp_path / "p.json")
     short = tmp_path / "short.bin"
     write_traces(short, [0.006, 0.18, 0.42], [np.zeros(2)] * 3, 40e3)
-    cut = good_record(tmp_path / "cut", n=800) if (tmp_path / "cut").mkdir() is None else None
+    (tmp_path / "cut").mkdir()
+    cut = good_record(tmp_path / "cut", n=800)  # section 2's pulse would peak at sample 1235
     waves = tmp_path / "waves.json"
     waves.write_text(json.dumps({"speed_peak_m_s": 4800.0}))
     return [("missing section", missing, traces, [], [str(traces), "no section 3"]),
