@@ -18,7 +18,7 @@ bpm::json interface_lattice(const bpm::LatticeParams& lp, const bpm::json& j,
   const double K = bpm::require_positive(j, "K_Pa_per_m", 1e18);
   const double h = bpm::require_number(j, "height_m", 2.0 * lp.radius, lp.height - 2.0 * lp.radius);
   bpm::LinearInterface li;
-  const double k_joint = bpm::joint_spring_for_stiffness(K, lp.kn, 2.0 * lp.radius);
+  const double k_joint = bpm::joint_spring_for_stiffness(K, lp.rock.kn, 2.0 * lp.radius);
   const auto model = bpm::build_linear_interface_lattice(lp, k_joint, h, &li);
   bpm::save_state(out, model);
   auto report = bpm::packing_report(model);

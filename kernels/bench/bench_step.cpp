@@ -16,8 +16,8 @@
 #include "bpm/wave.hpp"
 
 static bpm::Model paper_hex_lattice(double height = 0.6) {
-  const bpm::LatticeParams lp{"hexagonal", 0.09, height, 0.665e-3, 6.2e10, 2.48e10, 2977.0,
-                              0.5, 1e30, 1e30, 1e-3};
+  const bpm::LatticeParams lp{"hexagonal", 0.09, height, 0.665e-3, 2977.0,
+                              {6.2e10, 2.48e10, 0.5, 1e30, 1e30}, 1e-3};
   return bpm::build_lattice(lp);
 }
 

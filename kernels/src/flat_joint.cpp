@@ -133,13 +133,13 @@ Model build_flat_joint_lattice(const LatticeParams& lp, const FlatJointParams& f
     throw InputError("joint_height " + std::to_string(fj.joint_height) +
                      " m leaves no free row on one side of the joint");
   const std::size_t switched = install_joint_law(
-      m, row, k, {lp.kn, lp.ks, fj.d_ki, fj.d_kf, fj.d_radius, fj.friction});
+      m, row, k, {lp.rock.kn, lp.rock.ks, fj.d_ki, fj.d_kf, fj.d_radius, fj.friction});
   FlatJoint fl;
   fl.joint_height = r + a * (static_cast<double>(k) + 0.5);
   fl.contacts = switched;
   fl.long_row_balls = balls_per_row(row).front();
   fl.chain_width_fraction = m.meta["chain_width_fraction"].get<double>();
-  fl.K = flat_joint_stiffness(lp.kn, lp.ks, r, fj.d_ki);
+  fl.K = flat_joint_stiffness(lp.rock.kn, lp.rock.ks, r, fj.d_ki);
   fl.K_nominal = fl.K * fl.chain_width_fraction;
   m.meta["joint"] = {{"kind", "flat_joint"},         {"joint_height_m", fl.joint_height},
                      {"d_ki", fj.d_ki},              {"joint_contacts", switched},

@@ -18,7 +18,7 @@ namespace {
 detail::Vessel place(const GenesisParams& p) {
   Rng rng(p.seed);
   const std::size_t n = p.particle_count();
-  detail::Vessel v(p.width, p.height, p.kn);
+  detail::Vessel v(p.width, p.height, p.rock.kn);
   std::vector<double> radius(n);
   for (auto& r : radius) r = rng.uniform(p.r_min, p.r_max);
   // a grid of cells one half-size diameter wide holds the placed disks
@@ -138,8 +138,7 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
 
   // Step 4: the model, every pair with gap below the tolerance bonded.
   Model m;
-  m.laws.push_back(LinearBondedLaw{{p.kn, p.ks, p.friction, p.bond_normal_strength,
-                                    p.bond_shear_strength}});
+  m.laws.push_back(LinearBondedLaw{p.rock});
   for (std::size_t i = 0; i < v.size(); ++i) m.particles.add(v.x[i], v.y[i], v.r[i], p.rho_ball);
   for (const auto& [i, j] : find_pairs(m.particles, p.bond_gap)) m.contacts.push(i, j, 0.0, 1, 0);
   // Step 4b: only the largest bonded cluster is rock. A ball with no bond (a
@@ -179,8 +178,8 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
             {p.method == GenesisMethod::radius_scaling ? "initial_porosity" : "target_porosity",
              p.porosity},
             {"rho_ball_kg_m3", p.rho_ball},
-            {"kn_N_per_m", p.kn},
-            {"ks_N_per_m", p.ks},
+            {"kn_N_per_m", p.rock.kn},
+            {"ks_N_per_m", p.rock.ks},
             {"isotropic_stress_Pa", p.isotropic_stress},
             {"bond_gap_m", p.bond_gap},
             {"seed", p.seed},

@@ -38,11 +38,12 @@ double porosity_of(const json& j, GenesisMethod method) {
 }  // namespace
 
 GenesisParams GenesisParams::from_json(const json& j) {
-  reject_unknown_keys(j, {"kind", "genesis", "width_m", "height_m", "radius_min_m", "radius_max_m",
-                          "porosity", "initial_porosity", "rho_ball_kg_m3", "kn_N_per_m",
-                          "ks_N_per_m", "friction", "bond_normal_strength_N",
-                          "bond_shear_strength_N", "isotropic_stress_Pa", "bond_gap_m",
-                          "floater_contacts", "strip_depth_m", "equilibrium_ratio", "seed"},
+  reject_unknown_keys(j,
+                      keys_and({"kind", "genesis", "width_m", "height_m", "radius_min_m",
+                                "radius_max_m", "porosity", "initial_porosity", "rho_ball_kg_m3",
+                                "isotropic_stress_Pa", "bond_gap_m", "floater_contacts",
+                                "strip_depth_m", "equilibrium_ratio", "seed"},
+                               LinearBondedLaw::Params::kKeys),
                       "packing (bpm)");
   GenesisParams p;
   p.method = method_of(j);
@@ -57,11 +58,7 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.height = require_number(j, "height_m", 2.0 * p.r_max, 100.0);
   p.porosity = porosity_of(j, p.method);
   p.rho_ball = require_positive(j, "rho_ball_kg_m3", 1e5);
-  p.kn = require_positive(j, "kn_N_per_m", 1e15);
-  p.ks = require_number(j, "ks_N_per_m", 0.0, 1e15);
-  p.friction = require_number(j, "friction", 0.0, 10.0);
-  p.bond_normal_strength = require_number(j, "bond_normal_strength_N", 0.0);
-  p.bond_shear_strength = require_number(j, "bond_shear_strength_N", 0.0);
+  p.rock = LinearBondedLaw::Params::from_json(j);
   p.isotropic_stress = require_positive(j, "isotropic_stress_Pa", 1e9);
   p.bond_gap = require_number(j, "bond_gap_m", 0.0, p.r_min);
   p.floater_contacts = static_cast<int>(require_integer(j, "floater_contacts", 0, 6));

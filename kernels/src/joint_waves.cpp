@@ -201,7 +201,7 @@ Model build_linear_interface_lattice(const LatticeParams& lp, double k_joint,
                                      double joint_height, LinearInterface* info) {
   if (lp.kind != "rectangular")
     throw InputError("the linear interface needs a rectangular lattice, not " + lp.kind);
-  if (!(k_joint > 0.0 && k_joint < lp.kn))
+  if (!(k_joint > 0.0 && k_joint < lp.rock.kn))
     throw InputError("k_joint must lie in (0, kn) for a softer interface");
   Model m = build_lattice(lp);
   auto& p = m.particles;
@@ -217,9 +217,11 @@ Model build_linear_interface_lattice(const LatticeParams& lp, double k_joint,
   const GroupMask above = m.groups.add("above"), below = m.groups.add("below");
   for (std::size_t i = 0; i < p.size(); ++i) p.groups[i] |= (p.y[i] > y_joint ? above : below);
 
-  const double ks_joint = lp.ks * k_joint / lp.kn;
-  m.laws.push_back(LinearBondedLaw{{k_joint, ks_joint, lp.friction, lp.bond_normal_strength,
-                                    lp.bond_shear_strength}});
+  const double ks_joint = lp.rock.ks * k_joint / lp.rock.kn;
+  LinearBondedLaw::Params joint_law = lp.rock;  // the rock's friction and strengths
+  joint_law.kn = k_joint;
+  joint_law.ks = ks_joint;
+  m.laws.push_back(LinearBondedLaw{joint_law});
   m.pair_rules.push_back({above, below, 1});
   std::size_t replaced = 0;
   auto& c = m.contacts;
@@ -233,7 +235,7 @@ Model build_linear_interface_lattice(const LatticeParams& lp, double k_joint,
   LinearInterface li;
   li.joint_height = y_joint - b.ymin;
   li.k_joint = k_joint;
-  li.K = interface_specific_stiffness(k_joint, lp.kn, row);
+  li.K = interface_specific_stiffness(k_joint, lp.rock.kn, row);
   li.K_issue = k_joint / (row * kThickness);
   li.contacts = replaced;
   m.meta["joint"] = {{"kind", "linear_interface"},

@@ -7,9 +7,10 @@
 namespace bpm {
 
 LatticeParams LatticeParams::from_json(const json& j) {
-  reject_unknown_keys(j, {"kind", "width_m", "height_m", "radius_m", "kn_N_per_m", "ks_N_per_m",
-                          "rho_ball_kg_m3", "friction", "bond_normal_strength_N",
-                          "bond_shear_strength_N", "strip_depth_m"},
+  reject_unknown_keys(j,
+                      keys_and({"kind", "width_m", "height_m", "radius_m", "rho_ball_kg_m3",
+                                "strip_depth_m"},
+                               LinearBondedLaw::Params::kKeys),
                       "packing");
   LatticeParams p;
   p.kind = require_string(j, "kind");
@@ -19,20 +20,15 @@ LatticeParams LatticeParams::from_json(const json& j) {
   p.radius = require_positive(j, "radius_m", 1.0);
   p.width = require_number(j, "width_m", 2.0 * p.radius, 100.0);
   p.height = require_number(j, "height_m", 2.0 * p.radius, 100.0);
-  p.kn = require_positive(j, "kn_N_per_m", 1e15);
-  p.ks = require_number(j, "ks_N_per_m", 0.0, 1e15);
+  p.rock = LinearBondedLaw::Params::from_json(j);
   p.rho_ball = require_positive(j, "rho_ball_kg_m3", 1e5);
-  p.friction = require_number(j, "friction", 0.0, 10.0);
-  p.bond_normal_strength = require_number(j, "bond_normal_strength_N", 0.0);
-  p.bond_shear_strength = require_number(j, "bond_shear_strength_N", 0.0);
   p.strip_depth = require_positive(j, "strip_depth_m", 1.0);
   return p;
 }
 
 Model build_lattice(const LatticeParams& lp) {
   Model m;
-  m.laws.push_back(LinearBondedLaw{{lp.kn, lp.ks, lp.friction, lp.bond_normal_strength,
-                                    lp.bond_shear_strength}});
+  m.laws.push_back(LinearBondedLaw{lp.rock});
   auto& p = m.particles;
   const double r = lp.radius;
   const bool hex = lp.kind == "hexagonal";
@@ -60,8 +56,8 @@ Model build_lattice(const LatticeParams& lp) {
             // disk area fraction of the infinite lattice: pi/4 or pi/(2 sqrt 3)
             {"rho_continuum_kg_m3",
              lp.rho_ball * (hex ? kPi / (2.0 * std::sqrt(3.0)) : kPi / 4.0)},
-            {"c_p_analytic_m_s", lattice_cp(lp.kind, lp.kn, lp.ks, lp.rho_ball)},
-            {"c_s_analytic_m_s", lattice_cs(lp.kind, lp.kn, lp.ks, lp.rho_ball)}};
+            {"c_p_analytic_m_s", lattice_cp(lp.kind, lp.rock.kn, lp.rock.ks, lp.rho_ball)},
+            {"c_s_analytic_m_s", lattice_cs(lp.kind, lp.rock.kn, lp.rock.ks, lp.rho_ball)}};
   return m;
 }
 

@@ -72,7 +72,7 @@ std::vector<double> require_number_list(const json& j, const std::string& key, d
   return out;
 }
 
-void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
+void reject_unknown_keys(const json& j, const std::vector<std::string>& known,
                          const std::string& where) {
   if (!j.is_object()) throw InputError("the " + where + " parameters must be a JSON object");
   std::set<std::string> k(known.begin(), known.end());

@@ -51,8 +51,8 @@ inline constexpr double kUnbreakable = 1e30;  // N
 // bond; strips one ball row deep (strip_depth of half a radius).
 inline Model lattice(const std::string& kind, double width, double height, double radius,
                      double kn, double ks, double rho_ball) {
-  const LatticeParams lp{kind, width, height, radius, kn, ks, rho_ball, 0.5,
-                         kUnbreakable, kUnbreakable, 0.5 * radius};
+  const LatticeParams lp{kind, width, height, radius, rho_ball,
+                         {kn, ks, 0.5, kUnbreakable, kUnbreakable}, 0.5 * radius};
   return build_lattice(lp);
 }
 

@@ -57,8 +57,8 @@ double wall_clock() {
 double height_for_rows(int rows) { return 2 * kR + (rows - 0.75) * kRow; }
 
 bpm::LatticeParams column(int rows) {
-  return {"hexagonal", kWidthBalls * 2 * kR, height_for_rows(rows), kR, kKn, kKs, kRhoBall,
-          0.5, bpm::test::kUnbreakable, bpm::test::kUnbreakable, 0.5 * kR};
+  return {"hexagonal", kWidthBalls * 2 * kR, height_for_rows(rows), kR, kRhoBall,
+          {kKn, kKs, 0.5, bpm::test::kUnbreakable, bpm::test::kUnbreakable}, 0.5 * kR};
 }
 
 bpm::FlatJointParams joint(double d_ki, double height) {

@@ -35,8 +35,8 @@ TEST(StateFile, RoundTripKeepsEveryStoredField) {
 
 TEST(StateFile, RoundTripOfALattice) {
   TempDir dir;
-  const bpm::LatticeParams lp{"hexagonal", 0.02, 0.05, 0.000665, 6.2e10, 6.2e10, 2977.0,
-                              0.5, 1e30, 1e30, 0.001};
+  const bpm::LatticeParams lp{"hexagonal", 0.02,  0.05, 0.000665, 2977.0,
+                              {6.2e10, 6.2e10, 0.5, 1e30, 1e30}, 0.001};
   const auto m = bpm::build_lattice(lp);
   bpm::save_state(dir / "hex.state", m);
   expect_same_model(m, bpm::load_state(dir / "hex.state"));

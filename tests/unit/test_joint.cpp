@@ -14,8 +14,8 @@
 namespace {
 
 bpm::Model small_lattice() {
-  const bpm::LatticeParams lp{"hexagonal", 0.02, 0.03, 0.665e-3, 6.2e10, 2.48e10, 2977.0,
-                              0.5, 1e30, 1e30, 1e-3};
+  const bpm::LatticeParams lp{"hexagonal", 0.02,  0.03, 0.665e-3, 2977.0,
+                              {6.2e10, 2.48e10, 0.5, 1e30, 1e30}, 1e-3};
   return bpm::build_lattice(lp);
 }
 

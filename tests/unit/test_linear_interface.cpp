@@ -37,7 +37,7 @@ constexpr double kR = 0.665e-3, kKn = 6.2e10, kRhoBall = 3438.0, kF = 15e3;
 constexpr double kHeight = 1.45, kJoint = 1.10, kOffset = 0.135;
 
 bpm::LatticeParams column() {
-  return {"rectangular", 10 * 2 * kR, kHeight, kR, kKn, 0.0, kRhoBall, 0.5, 1e30, 1e30, 0.5e-3};
+  return {"rectangular", 10 * 2 * kR, kHeight, kR, kRhoBall, {kKn, 0.0, 0.5, 1e30, 1e30}, 0.5e-3};
 }
 
 double c_p() { return bpm::lattice_cp("rectangular", kKn, 0.0, kRhoBall); }

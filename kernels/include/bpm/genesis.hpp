@@ -45,9 +45,9 @@ struct GenesisParams {
   // porosity n0 of radius_scaling, the final porosity of vessel_servo
   double porosity;
   double rho_ball;               // kg/m^3
-  double kn, ks;                 // N/m
-  double friction;               // 1, of contacts that form after genesis
-  double bond_normal_strength, bond_shear_strength;  // N
+  // the rock's contact law (its keys, bpm/laws/); its friction acts on the
+  // contacts that form after genesis
+  LinearBondedLaw::Params rock;
   double isotropic_stress;       // Pa, sigma0 of step 2 (compression positive)
   double bond_gap;               // m, pairs closer than this (gap) get a bond
   int floater_contacts = 3;      // a ball with fewer ball-ball contacts floats

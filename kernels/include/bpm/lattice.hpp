@@ -12,10 +12,8 @@ struct LatticeParams {
   std::string kind;            // "rectangular" or "hexagonal"
   double width, height;        // m, container the lattice is fitted into
   double radius;               // m
-  double kn, ks;               // N/m
   double rho_ball;             // kg/m^3
-  double friction;             // 1
-  double bond_normal_strength, bond_shear_strength;  // N
+  LinearBondedLaw::Params rock;  // the contact law of every pair (its keys, bpm/laws/)
   double strip_depth;          // m, see assign_strips
   static LatticeParams from_json(const json& j);
 };

@@ -28,8 +28,14 @@ std::string require_string(const json& j, const std::string& key);
 std::vector<double> require_number_list(const json& j, const std::string& key,
                                         double lo, double hi);
 // Refuses keys that are not in `known`, so a misspelt key is not ignored.
-void reject_unknown_keys(const json& j, std::initializer_list<const char*> known,
+void reject_unknown_keys(const json& j, const std::vector<std::string>& known,
                          const std::string& where);
+// `own` and the keys of a law's Params (Params::kKeys), for reject_unknown_keys.
+template <class Keys>
+std::vector<std::string> keys_and(std::vector<std::string> own, const Keys& law_keys) {
+  own.insert(own.end(), law_keys.begin(), law_keys.end());
+  return own;
+}
 json read_json_file(const std::string& path);
 // A number as a message shows it: shortest form, 0.087 not 0.087000.
 std::string number_text(double v);
