@@ -42,6 +42,16 @@ double require_positive(const json& j, const std::string& key, double hi) {
   return v;
 }
 
+double require_open(const json& j, const std::string& key, double lo, double hi) {
+  const double v = number_of(j, key);
+  if (!(v > lo && v < hi)) {
+    std::ostringstream s;
+    s << "parameter '" << key << "' = " << v << " is out of range (" << lo << ", " << hi << ")";
+    throw InputError(s.str());
+  }
+  return v;
+}
+
 long long require_integer(const json& j, const std::string& key, long long lo, long long hi) {
   const double v = number_of(j, key);
   if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {

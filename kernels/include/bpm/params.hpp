@@ -22,6 +22,9 @@ double require_number(const json& j, const std::string& key, double lo = -kInf,
                       double hi = kInf);
 // Required number in the open-left interval (lo, hi].
 double require_positive(const json& j, const std::string& key, double hi = kInf);
+// Required number in the open interval (lo, hi), for bounds that are
+// themselves meaningless (a Hurst exponent of 0 or 1).
+double require_open(const json& j, const std::string& key, double lo, double hi);
 long long require_integer(const json& j, const std::string& key, long long lo,
                           long long hi);
 std::string require_string(const json& j, const std::string& key);
