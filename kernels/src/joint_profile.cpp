@@ -55,6 +55,16 @@ void scale_to_rms(std::vector<double>& z, double rms_m) {
 
 }  // namespace
 
+const char* profile_kind_name(ProfileKind k) {
+  switch (k) {
+    case ProfileKind::kFlat: return "flat";
+    case ProfileKind::kSines: return "sines";
+    case ProfileKind::kSelfAffine: return "self_affine";
+    case ProfileKind::kFile: return "file";
+  }
+  return "flat";
+}
+
 JointProfile JointProfile::flat(double width_m) {
   JointProfile p;
   p.width_m_ = width_m;

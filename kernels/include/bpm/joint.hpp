@@ -3,6 +3,9 @@
 // balls of each half near the gap become the joint walls; any contact that
 // forms between the two halves uses the bilinear joint law (Fig. 8).
 #pragma once
+#include <optional>
+
+#include "bpm/joint_profile.hpp"
 #include "bpm/model.hpp"
 
 namespace bpm {
@@ -23,11 +26,21 @@ struct JointParams {
   enum class Deletion { kNearer, kFewest } deletion = Deletion::kFewest;  // "deletion", required
   JointBilinearLaw::Params law;
   // kn_N_per_m / ks_N_per_m of the law are the rock's (law 0 of the model).
+  // "profile", optional: the cut follows the line y = joint height + z(x)
+  // of this profile over the specimen width (docs/joint_profiles.md#the-cut).
+  // Without one the line is straight, the paper's cut.
+  std::optional<JointProfile> profile;
+  // m, "upper_offset_m", optional (0): the upper wall follows the profile
+  // shifted right by this, lifted until it touches the lower wall at one
+  // point, which mismatches the walls. At most the width either way.
+  double upper_offset = 0.0;
   static JointParams from_json(const json& j, const Model& rock);
 };
 
 // Cuts the joint in place; returns the report (deleted balls, apertures,
-// roughness, wall sizes, the wall profiles) with a "metrics" list.
+// roughness, wall sizes, the wall profiles) with a "metrics" list; with a
+// profile also "surface", the roughness of the walls' ball surfaces beside
+// that of the profile they were cut along.
 // Adds groups "joint_upper" and "joint_lower" (the walls), "upper" and
 // "lower" (the halves), the joint law as law 1 and the pair rule.
 json cut_joint(Model& m, const JointParams& p);

@@ -18,6 +18,8 @@
 namespace bpm {
 
 enum class ProfileKind { kFlat, kSines, kSelfAffine, kFile };
+// "flat", "sines", "self_affine", "file": the JSON "kind".
+const char* profile_kind_name(ProfileKind k);
 
 struct SineParams {
   std::vector<double> wavelengths_m, amplitudes_m, phases_rad;
