@@ -45,8 +45,14 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   p.probe_stress = require_positive(j, "probe_stress_Pa", 0.5 * lo);
   p.probe_ratio = require_number(j, "probe_equilibrium_ratio", 1e-10, p.required_ratio);
   // the cut must lie below the gauge's lower band, with room to spare
-  if (j.contains("probe_depth_m") && j.at("probe_depth_m") != 0)
-    p.probe_depth = require_number(j, "probe_depth_m", 2.0 * p.gauge_half_length, 100.0);
+  if (j.contains("probe_depth_m") && j.at("probe_depth_m") != 0) {
+    const double lo = 2.0 * p.gauge_half_length;
+    const double d = require_number(j, "probe_depth_m", -kInf, kInf);
+    if (!(d >= lo && d <= 100.0))
+      throw InputError("parameter 'probe_depth_m' = " + number_text(d) + " is outside the allowed " +
+                       "values: 0 (the whole specimen) or [" + number_text(lo) + ", 100]");
+    p.probe_depth = d;
+  }
   return p;
 }
 
@@ -56,15 +62,11 @@ bool JointCompressParams::is_required(double stress) const {
   return false;
 }
 
-namespace {
-
 double mean_y(const Model& m, const std::vector<std::uint32_t>& balls) {
   double s = 0.0;
   for (auto i : balls) s += m.particles.y[i];
   return s / static_cast<double>(balls.size());
 }
-
-}  // namespace
 
 double gauge_length(const Model& m) {
   if (!m.groups.has("gauge_upper") || !m.groups.has("gauge_lower")) return 0.0;

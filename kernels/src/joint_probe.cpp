@@ -13,25 +13,17 @@
 // joint over about the specimen's width (Saint-Venant).
 // The gain is speed: a static relaxation takes a number of passes of the
 // slowest standing wave, whose period grows with the height, and each step
-// costs in proportion to the balls: the 0.8 m specimen, cut 0.1 m below its
-// joint at 0.66 m, keeps 0.24 m.
+// costs in proportion to the balls: the paper study's 0.8 m specimen, cut
+// 0.135 m below its joint at 0.656 m, keeps 0.28 m.
 #include <algorithm>
 #include <cmath>
 
 #include "bpm/joint_compress.hpp"
-#include "bpm/progress.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
 
 namespace {
-
-double mean_height(const Model& m, const char* group) {
-  double s = 0.0;
-  const auto balls = m.members(group);
-  for (auto i : balls) s += m.particles.y[i];
-  return s / static_cast<double>(balls.size());
-}
 
 RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio, double stress) {
   settings.ratio = ratio;
@@ -66,7 +58,7 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
   ProbePoint out;
   out.stress = stress;
   out.delta = p.probe_stress;
-  const double joint_y = 0.5 * (mean_height(m, "gauge_upper") + mean_height(m, "gauge_lower"));
+  const double joint_y = 0.5 * (mean_y(m, m.members("gauge_upper")) + mean_y(m, m.members("gauge_lower")));
   const Model block = probe_block(m, joint_y, p.probe_depth);
   RelaxSettings settings = p.relax;
   settings.reference_force = load_per_ball(block, p.probe_stress);  // the step's own load

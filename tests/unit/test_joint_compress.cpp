@@ -128,6 +128,19 @@ TEST(JointCompression, BadScheduleIsRefused) {
   j = test_params()["compression"];
   j["required_equilibrium_ratio"] = 1e-3;  // looser than equilibrium_ratio
   EXPECT_THROW(bpm::JointCompressParams::from_json(j), bpm::InputError);
+  // probe_depth_m: 0 (the whole specimen) or at least twice the gauge half-length (5 mm here)
+  j = test_params()["compression"];
+  j["probe_depth_m"] = 0.0;
+  EXPECT_NO_THROW(bpm::JointCompressParams::from_json(j));
+  j["probe_depth_m"] = 0.004;
+  try {
+    bpm::JointCompressParams::from_json(j);
+    ADD_FAILURE() << "a probe block cut inside the gauge was accepted";
+  } catch (const bpm::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'probe_depth_m' = 0.004"), std::string::npos) << what;
+    EXPECT_NE(what.find("0 (the whole specimen) or [0.01, 100]"), std::string::npos) << what;
+  }
   auto m = small_rock();
   auto p = test_params();
   p.erase("joint");

@@ -91,6 +91,8 @@ std::vector<BoundaryCondition> compression_boundaries(const Model& m, double str
 double load_per_ball(const Model& m, double stress);
 // m: upper gauge band's mean height minus the lower's; 0 without a gauge.
 double gauge_length(const Model& m);
+// m, the mean centre height of `balls`.
+double mean_y(const Model& m, const std::vector<std::uint32_t>& balls);
 
 // Loads the model through the schedule; calls `hook` after every increment.
 std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParams& p,
