@@ -104,8 +104,12 @@ static StiffnessSums stiffness_sums(const Model& m) {
     const auto b = law_stiffness(m.laws[c.law[k]], std::min(p.radius[i], p.radius[j]));
     s.translation[i] += b.normal + b.shear;
     s.translation[j] += b.normal + b.shear;
-    s.rotation[i] += b.shear * p.radius[i] * p.radius[i] + b.rotation;
-    s.rotation[j] += b.shear * p.radius[j] * p.radius[j] + b.rotation;
+    // apart, not as one sum: the compiler fuses "+= a * b" into one rounding,
+    // and the sums must stay what they were before laws had a rotation bound
+    s.rotation[i] += b.shear * p.radius[i] * p.radius[i];
+    s.rotation[j] += b.shear * p.radius[j] * p.radius[j];
+    s.rotation[i] += b.rotation;
+    s.rotation[j] += b.rotation;
   }
   return s;
 }
