@@ -251,7 +251,10 @@ def check_consistency(config):
         raise ValueError("packings: every packing is disabled (enabled: false)")
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
+    check_joint_profile(config)
 
+
+from joint_profile_check import check_joint_profile  # noqa: E402
 
 # The joint stages' parameters live in joint_params.py, which reads packing_params above; they
 # are re-exported so that the rules keep one module to ask, and stress_label serves here too.

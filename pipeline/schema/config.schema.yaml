@@ -513,6 +513,85 @@ properties:
             minimum: 0.0
             maximum: 10.0
             default: 0.5
+          profile:
+            description: 'The line the cut follows (docs/joint_profiles.md); absent, or kind flat, is the
+              paper''s straight cut. Limits that depend on joint.width_m are checked before any rule
+              runs (pipeline/joint_profile_check.py).'
+            type: object
+            additionalProperties: false
+            required: [kind]
+            no_default_reason: absent means the paper's straight cut
+            properties:
+              kind:
+                description: 'flat, sines (a sum of sines), self_affine (FFT synthesis of a power-law
+                  spectrum) or file (x_m z_m points).'
+                type: string
+                enum: [flat, sines, self_affine, file]
+                no_default_reason: required whenever a profile is given
+              wavelengths_m:
+                description: 'sines: the wavelength of each sine, each in (0, joint.width_m].'
+                type: array
+                minItems: 1
+                items: {type: number, exclusiveMinimum: 0, maximum: 100.0}
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              amplitudes_m:
+                description: 'sines: the amplitude of each sine, as many as wavelengths_m.'
+                type: array
+                items: {type: number, minimum: 0, maximum: 100.0}
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              phases_rad:
+                description: 'sines: the phase of each sine, as many as wavelengths_m (0 if absent).'
+                type: array
+                items: {type: number, minimum: -6.283185307179586, maximum: 6.283185307179586}
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              hurst:
+                description: 'self_affine: Hurst exponent H, power spectrum P(k) ~ k^-(1+2H).'
+                unit: '1'
+                type: number
+                exclusiveMinimum: 0
+                exclusiveMaximum: 1
+                maximum: 1
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              rms_height_m:
+                description: 'self_affine: the rms height about the mean line.'
+                unit: 'm'
+                type: number
+                exclusiveMinimum: 0
+                maximum: 100.0
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              longest_wavelength_m:
+                description: 'self_affine: the longest wavelength kept, at most joint.width_m.'
+                unit: 'm'
+                type: number
+                exclusiveMinimum: 0
+                maximum: 100.0
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              shortest_wavelength_m:
+                description: 'self_affine: the shortest wavelength kept, at most longest_wavelength_m.'
+                unit: 'm'
+                type: number
+                exclusiveMinimum: 0
+                maximum: 100.0
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              seed:
+                description: 'self_affine: the seed of the phases (same seed, same profile).'
+                unit: '1'
+                type: integer
+                minimum: 0
+                maximum: 9007199254740992
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+              path:
+                description: 'file: two columns x_m z_m, x strictly increasing and covering [0, width].'
+                type: string
+                no_default_reason: required by its kind only (docs/joint_profiles.md)
+          upper_offset_m:
+            description: Horizontal shift of the upper half's profile, for a mismatched joint; needs a
+              profile, and at most joint.width_m either way.
+            unit: m
+            type: number
+            minimum: -100.0
+            maximum: 100.0
+            no_default_reason: absent means a matched joint
       compression:
         description: 'Static schedule of compress mode joint (JointCompressParams keys); the wave stresses
           are added to its required_Pa.
