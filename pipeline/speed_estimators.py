@@ -188,8 +188,8 @@ def travel_times(sections, records, reference, fractions, frequency, dt):
 
 
 def geometry(meta, a, b):
-    """Nominal distance between the sections (extract-waves' divisor), and that between their
-    probe balls if the record knows it (docs/speed_estimators.md#section-distance)."""
+    """Nominal distance between the sections, and that between their probe balls if the record
+    knows it: the divisor, as in extract-waves (docs/speed_estimators.md#section-distance)."""
     sections = meta["meta"]["sections"]
     distance = sections[b]["height_m"] - sections[a]["height_m"]
     probe = [sections[k].get("probe_height_m") for k in (a, b)]
@@ -229,7 +229,8 @@ def estimate(params_path, traces_path, waves_path=None):
     except ShortRecord as err:
         raise InputProblem(traces_path, f"{err}: it does not hold the whole pulse") from None
     distance, probe_distance = geometry(meta, a, b)
-    speeds = {name: distance / t if t > 0 else None for name, t in times.items()}
+    travelled = probe_distance if probe_distance is not None else distance
+    speeds = {name: travelled / t if t > 0 else None for name, t in times.items()}
     result = {
         "frequency_Hz": float(meta["meta"]["frequency_Hz"]), "speed_sections": [a, b],
         "reference_section": ref, "distance_m": distance, "probe_distance_m": probe_distance,

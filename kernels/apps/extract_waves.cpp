@@ -22,13 +22,14 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
   const auto b = static_cast<std::size_t>(bpm::require_integer(pair, "b", 0, nmax));
   if (a == b) throw bpm::InputError("parameter 'speed_sections' needs two different sections");
 
-  std::vector<double> heights, t_peak, t_xcorr, amp, ratio;
+  std::vector<double> heights, probes, t_peak, t_xcorr, amp, ratio;
   const auto reference = bpm::section_average(t, ref, "vy");
   const auto ref_peak = bpm::find_peak(reference, t.t0, t.dt);
   for (std::size_t k = 0; k < n; ++k) {
     const auto v = bpm::section_average(t, k, "vy");
     const auto pk = bpm::find_peak(v, t.t0, t.dt);
     heights.push_back(bpm::section_height(t, k));
+    probes.push_back(bpm::probe_height(t, k));
     t_peak.push_back(pk.time);
     // arrival by cross-correlation, anchored at the reference section's peak
     t_xcorr.push_back(ref_peak.time + bpm::xcorr_lag(reference, v, t.dt));
@@ -36,13 +37,14 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
     ratio.push_back(pk.amplitude / ref_peak.amplitude);
   }
   auto speed = [&](const std::vector<double>& arr, std::size_t p, std::size_t q) {
-    return (heights[q] - heights[p]) / (arr[q] - arr[p]);
+    return (probes[q] - probes[p]) / (arr[q] - arr[p]);  // the probes' distance
   };
   std::vector<double> segment;
   for (std::size_t k = 0; k + 1 < n; ++k) segment.push_back(speed(t_xcorr, k, k + 1));
   const double c_peak = speed(t_peak, a, b), c_xcorr = speed(t_xcorr, a, b);
   const double loss = 1.0 - ratio.back();
   return {{"sections_m", heights},
+          {"probe_heights_m", probes},
           {"arrival_peak_s", t_peak},
           {"arrival_xcorr_s", t_xcorr},
           {"peak_amplitude_m_s", amp},

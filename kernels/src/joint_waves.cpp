@@ -33,14 +33,6 @@ JointWaveParams JointWaveParams::from_json(const json& j) {
 
 namespace {
 
-// Height of the probe balls (their mean y above the bottom) when the trace
-// file has it, else the requested section height.
-double probe_height(const Traces& t, std::size_t k) {
-  const auto& s = t.meta.at("sections").at(k);
-  return s.contains("probe_height_m") ? s["probe_height_m"].get<double>()
-                                      : s.at("height_m").get<double>();
-}
-
 struct Window {
   std::size_t first = 0, n = 0;
   double t_start = 0.0;

@@ -25,6 +25,10 @@ std::vector<double> section_average(const Traces& t, std::size_t section,
   return avg;
 }
 
+double probe_height(const Traces& t, std::size_t section) {
+  return t.meta.at("sections").at(section).value("probe_height_m", section_height(t, section));
+}
+
 BoundaryReflection boundary_reflection(const Traces& run, const Traces& reference,
                                        std::size_t section, const std::string& component) {
   if (section >= section_count(run) || section >= section_count(reference))
@@ -32,10 +36,7 @@ BoundaryReflection boundary_reflection(const Traces& run, const Traces& referenc
   if (run.dt != reference.dt || run.t0 != reference.t0)
     throw InputError("the run and the reference are not sampled alike (dt " +
                      std::to_string(run.dt) + " s against " + std::to_string(reference.dt) + " s)");
-  auto probe_height = [&](const Traces& t) {  // where the probes are, else where asked
-    return t.meta.at("sections").at(section).value("probe_height_m", section_height(t, section));
-  };
-  if (std::abs(probe_height(run) - probe_height(reference)) > 1e-9)
+  if (std::abs(probe_height(run, section) - probe_height(reference, section)) > 1e-9)
     throw InputError("section " + std::to_string(section) +
                      " is not at the same height in the run and the reference");
   const auto v = section_average(run, section, component);

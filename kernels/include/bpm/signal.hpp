@@ -14,6 +14,11 @@ std::vector<double> section_average(const Traces& t, std::size_t section,
                                     const std::string& component);
 std::size_t section_count(const Traces& t);
 double section_height(const Traces& t, std::size_t section);
+// m, the mean height of the section's probe balls (meta "probe_height_m"), or
+// the section's own height in records that do not give it: the distance a
+// wave travels between two sections is that between their probes, which sit
+// up to a ball radius off the nominal heights (docs/speed_estimators.md#section-distance).
+double probe_height(const Traces& t, std::size_t section);
 
 struct Peak {
   double time;       // s, refined by a parabola through the three top samples
