@@ -1,9 +1,27 @@
 # The DEM kernel library and the thin executables over it. Sources are
-# globbed: a new src/*.cpp joins the library, a new apps/<name>.cpp becomes
-# the executable <name> (underscores become dashes).
-file(GLOB bpm_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# globbed: a new src/<layer>/*.cpp joins the library, a new apps/<name>.cpp
+# becomes the executable <name> (underscores become dashes). The layers:
+#   core       state, laws, neighbours, stepper, boundaries, io, parameters
+#   sweep      the step's fast paths (band layout, eight-lane groups)
+#   build      lattices, genesis, the joint cut and its profiles
+#   scenarios  wave tests, compression, uniaxial test, relaxation
+#   analysis   signals, wave extraction, the DDT fit
+# A layer's internal headers are found by name from every layer.
+set(BPM_LAYERS core sweep build scenarios analysis)
+set(bpm_sources "")
+set(BPM_PRIVATE_INCLUDE_DIRS "")
+foreach(layer ${BPM_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+  list(APPEND bpm_sources ${layer_sources})
+  list(APPEND BPM_PRIVATE_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer})
+endforeach()
+# a source left at the top of src/ (not in a layer) still builds
+file(GLOB loose_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(APPEND bpm_sources ${loose_sources})
+list(APPEND BPM_PRIVATE_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set(BPM_PRIVATE_INCLUDE_DIRS ${BPM_PRIVATE_INCLUDE_DIRS} PARENT_SCOPE)
 add_library(bpm ${bpm_sources})
-target_include_directories(bpm PUBLIC include)
+target_include_directories(bpm PUBLIC include PRIVATE ${BPM_PRIVATE_INCLUDE_DIRS})
 target_link_libraries(bpm PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::FFTW3)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,6 +1,6 @@
 """Reader of bpmwave's probe records (BPMTRACE, version 1), shared by the analyses in Python.
 
-Layout (kernels/src/io.cpp), little-endian: a 48-byte header (magic "BPMTRACE", u32 version,
+Layout (kernels/src/core/io.cpp), little-endian: a 48-byte header (magic "BPMTRACE", u32 version,
 u32 header bytes, u64 channels, u64 samples, u64 payload bytes, u64 checksum), then the
 payload: u64 length + JSON metadata {names, t0_s, dt_s, meta}, then the channels, f64 each.
 The checksum is not verified here: the executables that wrote the file verify it on reading.

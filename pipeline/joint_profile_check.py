@@ -1,6 +1,6 @@
 """Config-stage checks of a joint profile (joint.cut.profile, joint.cut.upper_offset_m) that the
 schema cannot express because they depend on the joint's width: the same limits the cut enforces
-(kernels/src/joint_profile_params.cpp, docs/joint_profiles.md), refused before any rule runs."""
+(kernels/src/build/joint_profile_params.cpp, docs/joint_profiles.md), refused before any rule runs."""
 import math
 
 

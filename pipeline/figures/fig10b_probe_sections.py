@@ -6,7 +6,7 @@ beside it, all in <joint-dir>: the joint packing's report (packing/report.json: 
 bounding box), and one wave run's inject/<label>/params.json and summary.json (the lowest wave
 stress unless --wave-label names one). Heights are above the specimen's bottom. The sections
 are where dynamic-inject puts them: input at input_height_m, reflected reflected_offset_m below
-the joint, transmitted top_offset_m below the top (kernels/src/joint_dynamic.cpp), at the
+the joint, transmitted top_offset_m below the top (kernels/src/scenarios/joint_dynamic.cpp), at the
 nominal heights. The dots are the points at mid-width of equal slices of the width; the probes
 are the balls nearest them (kernels/include/bpm/wave.hpp).
 """

@@ -85,7 +85,7 @@ class Stepper {
   // neighbour bookkeeping
   std::vector<double> x_ref_, y_ref_;
   double skin_ = 0.0;
-  // How contacts are ordered, grouped and summed (src/band_layout.hpp).
+  // How contacts are ordered, grouped and summed (src/sweep/band_layout.hpp).
   std::unique_ptr<detail::BandLayout> layout_;
   std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
   // Per band, whether all its contacts use law 0, a linear law.
