@@ -217,8 +217,30 @@ def speed_estimator_params(config):
             "onset_fractions": list(ONSET_FRACTIONS)}
 
 
+def check_finite(node, where=""):
+    """A NaN passes the schema's bounds (every comparison with it is false): refuse it here."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            check_finite(value, f"{where}.{key}" if where else str(key))
+    elif isinstance(node, list):
+        for index, value in enumerate(node):
+            check_finite(value, f"{where}[{index}]")
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise ValueError(f"{where} = {node} is not a finite number")
+
+
+def check_case_names(config):
+    """Case names become folders (results/<name>/<case>/): '.' or '..' would leave the study's."""
+    for case in config["packings"]:
+        if set(case) <= {"."}:
+            raise ValueError(f"packings: case name {case!r} is not allowed: it names a folder "
+                             "outside the study's (allowed: [A-Za-z0-9_.-]+, not only dots)")
+
+
 def check_consistency(config):
     """Cross-key checks a JSON schema cannot express; raise naming the offending key."""
+    check_finite(config)
+    check_case_names(config)
     spec, w = config["specimen"], config["waves"]
     sections = w["sections_m"]
     if list(sections) != sorted(sections):

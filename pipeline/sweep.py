@@ -26,6 +26,7 @@ import sys
 import yaml
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+STUDY_NAME = re.compile(r"[A-Za-z0-9_-]+")  # config.schema.yaml's pattern of `name`
 
 
 def fail(message):
@@ -77,6 +78,10 @@ def points(user, defaults):
     keys = list(sweep)
     base = {k: v for k, v in user.items() if k != "sweep"}
     name = base.get("name", defaults["name"])
+    # the name becomes results/sweeps/<name>/ before Snakemake validates anything: a '/' or
+    # '..' in it would write outside results/
+    if not isinstance(name, str) or not STUDY_NAME.fullmatch(name):
+        fail(f"name {name!r} is not a study name (allowed: [A-Za-z0-9_-]+, the schema's pattern)")
     out = []
     for combo in itertools.product(*(sweep[k] for k in keys)):
         label = "-".join(f"{k.rsplit('.', 1)[-1]}{tag(v)}" for k, v in zip(keys, combo))
