@@ -3,13 +3,37 @@
 // joint and their spectra (mode "joint", see bpm/joint_waves.hpp), or the
 // reflection of the absorbing top against a taller reference column (mode
 // "reflection", bpm/signal.hpp).
+#include <algorithm>
+
 #include "app_main.hpp"
 #include "bpm/joint_waves.hpp"
 #include "bpm/signal.hpp"
 
 namespace {
 
-bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
+// A peak on the record's first or last sample, or a section that never moves
+// up, is no arrival: the record ends too early (or has too few samples) or
+// the wave never came, and a speed from it would be a number without meaning.
+void require_arrival(const std::vector<double>& v, std::size_t section, const bpm::Traces& t,
+                     const std::string& path) {
+  const auto top = std::max_element(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(top - v.begin());
+  const std::string where = "'" + path + "' section " + std::to_string(section) + ": ";
+  if (v.size() < 3)
+    throw bpm::SimulationError(where + "the record has " + std::to_string(v.size()) +
+                               " samples, an arrival needs at least 3");
+  if (!(*top > 0.0))
+    throw bpm::SimulationError(where + "no arrival: the peak vy is " + bpm::number_text(*top) +
+                               " m/s, allowed > 0");
+  if (k == 0 || k + 1 == v.size())
+    throw bpm::SimulationError(where + "the peak of vy is at the record's " +
+                               (k == 0 ? "first" : "last") + " sample (t = " +
+                               bpm::number_text(t.t0 + t.dt * static_cast<double>(k)) +
+                               " s), allowed inside (0, " + std::to_string(v.size() - 1) +
+                               "): the record does not hold the arrival");
+}
+
+bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& path) {
   bpm::reject_unknown_keys(j, {"mode", "speed_sections", "reference_section"}, "extract-waves");
   const std::size_t n = bpm::section_count(t);
   const auto nmax = static_cast<long long>(n) - 1;
@@ -24,9 +48,11 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j) {
 
   std::vector<double> heights, t_peak, t_xcorr, amp, ratio;
   const auto reference = bpm::section_average(t, ref, "vy");
+  require_arrival(reference, ref, t, path);
   const auto ref_peak = bpm::find_peak(reference, t.t0, t.dt);
   for (std::size_t k = 0; k < n; ++k) {
     const auto v = bpm::section_average(t, k, "vy");
+    require_arrival(v, k, t, path);
     const auto pk = bpm::find_peak(v, t.t0, t.dt);
     heights.push_back(bpm::section_height(t, k));
     t_peak.push_back(pk.time);
@@ -95,7 +121,7 @@ int main(int argc, char** argv) {
     const std::string mode = bpm::require_string(j, "mode");
     const auto t = bpm::load_traces(traces);
     if (mode == "speed") {
-      bpm::write_json_atomically(out, analyse(t, j));
+      bpm::write_json_atomically(out, analyse(t, j, traces));
     } else if (mode == "joint") {
       if (reference.empty()) throw bpm::InputError("mode \"joint\" needs --reference");
       const auto ref = bpm::load_traces(reference);

@@ -5,6 +5,20 @@
 #include "bpm/ddt.hpp"
 #include "bpm/joint_waves.hpp"
 
+namespace {
+
+// The reader's message names the field; this puts the file in front of it.
+bpm::JointWaves read_waves(const std::string& path) {
+  const auto j = bpm::read_json_file(path);
+  try {
+    return bpm::joint_waves_from_json(j);
+  } catch (const bpm::InputError& e) {
+    throw bpm::InputError("'" + path + "': " + e.what());
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"Fit the DDT joint stiffness to transmitted and reflected spectra.", "fit-ddt"};
   std::string params, waves, out;
@@ -14,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "result to write (JSON)")->required();
   return bpm::app_main(app, argc, argv, [&] {
     const auto p = bpm::ddt::AnalysisParams::from_json(bpm::read_json_file(params));
-    const auto w = bpm::joint_waves_from_json(bpm::read_json_file(waves));
+    const auto w = read_waves(waves);
     bpm::write_json_atomically(out, bpm::ddt::analyse(w, p));
   });
 }

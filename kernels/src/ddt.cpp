@@ -7,6 +7,7 @@
 
 #include "bpm/joint_waves.hpp"
 #include "bpm/state.hpp"
+#include "bpm/stepper.hpp"
 
 namespace bpm::ddt {
 
@@ -92,16 +93,25 @@ Fit fit_stiffness(const std::vector<double>& omega, const std::vector<double>& r
   // Linearised start: g(y) = a^2 u with u = 1/K^2, where g = 1/T^2 - 1 for
   // transmission and R^2 / (1 - R^2) for reflection; least squares in u.
   double num = 0.0, den = 0.0;
+  std::size_t usable = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const double y = ratio[i];
     if (!(y > 0.0 && y < 1.0)) continue;
+    ++usable;
     const double g = which == Coefficient::kTransmission ? 1.0 / (y * y) - 1.0
                                                          : y * y / (1.0 - y * y);
     num += a[i] * a[i] * g;
     den += std::pow(a[i], 4);
   }
+  // |T| = 1 or |R| = 0 in every bin is a joint that is not there (K = inf),
+  // e.g. a reference run that is the joint run itself: no K fits it.
+  if (usable == 0)
+    throw SimulationError(std::string("DDT fit of K_") +
+                          (which == Coefficient::kTransmission ? "T" : "R") + ": none of the " +
+                          std::to_string(ratio.size()) + " band ratios lies in (0, 1) (first = " +
+                          number_text(ratio.front()) +
+                          "): the joint is not seen; is the reference the joint run itself?");
   Fit f;
-  // no usable point (all ratios at or beyond 0 or 1): start from wZ/2 at the middle
   f.K_linearised = (num > 0.0 && den > 0.0) ? std::sqrt(den / num) : a[a.size() / 2];
   DdtResiduals fun{a, ratio, which};
   Eigen::LevenbergMarquardt<DdtResiduals> lm(fun);

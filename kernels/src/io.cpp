@@ -7,6 +7,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "io_values.hpp"
+
 namespace bpm {
 
 namespace {
@@ -45,7 +47,7 @@ struct Reader {
   void array(std::vector<T>& v, std::size_t n) {
     need(n, sizeof(T));
     v.resize(n);
-    std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));  // an empty v has no data()
     pos += n * sizeof(T);
   }
   std::uint64_t u64() {
@@ -78,12 +80,25 @@ std::string pack(const char* magic, std::uint32_t version, std::uint64_t a, std:
   return out + payload;
 }
 
+// The whole of a regular file. A directory, a device or a pipe is refused
+// first: /dev/zero would otherwise be read until memory runs out.
+std::string read_regular_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw InputError("cannot open '" + path + "'");
+  if (std::filesystem::is_directory(st))
+    throw InputError("'" + path + "' is a directory, not an artefact file");
+  if (!std::filesystem::is_regular_file(st))
+    throw InputError("'" + path + "' is not a regular file (a device or a pipe is no artefact)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open '" + path + "'");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // Reads and checks the header and the checksum; returns the payload.
 std::string unpack(const std::string& path, const char* magic, std::uint32_t version,
                    Header& h) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open '" + path + "'");
-  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string all = read_regular_file(path);
   if (all.size() < kHeaderBytes)
     throw InputError("'" + path + "' is truncated: shorter than its header");
   std::memcpy(&h, all.data(), kHeaderBytes);
@@ -178,9 +193,16 @@ Model load_state(const std::string& path) {
     m.meta = meta.at("model");
   } catch (const json::exception& e) {
     throw InputError("'" + path + "' has unreadable metadata: " + e.what());
+  } catch (const InputError& e) {  // a law the build does not know, or out-of-range law params
+    throw InputError("'" + path + "' has unusable metadata: " + e.what());
   }
   auto& p = m.particles;
   const std::size_t n = h.count_a, nc = h.count_b;
+  // bytes of one ball and one contact in the arrays below
+  const std::size_t ball_bytes = 9 * sizeof(double) + sizeof(GroupMask) + sizeof(std::uint32_t);
+  const std::size_t contact_bytes = 2 * sizeof(std::uint32_t) + sizeof(double) + 2 +
+                                    (carries_bond(m.laws) ? kBondSlots * sizeof(double) : 0);
+  check_counts_fit(path, h.count_a, ball_bytes, h.count_b, contact_bytes, payload.size() - r.pos);
   r.array(p.x, n); r.array(p.y, n); r.array(p.theta, n);
   r.array(p.vx, n); r.array(p.vy, n); r.array(p.omega, n);
   r.array(p.radius, n); r.array(p.mass, n); r.array(p.inertia, n);
@@ -201,6 +223,7 @@ Model load_state(const std::string& path) {
       throw InputError("'" + path + "' is corrupt: contact " + std::to_string(k) +
                        " refers to a missing ball or law");
   if (m.laws.empty()) throw InputError("'" + path + "' defines no contact law");
+  check_state_values(path, m);
   return m;
 }
 
@@ -240,6 +263,7 @@ Traces load_traces(const std::string& path) {
   t.data.resize(h.count_a);
   for (auto& ch : t.data) r.array(ch, h.count_b);
   if (r.pos != payload.size()) throw InputError("'" + path + "' has trailing bytes");
+  check_trace_values(path, t);
   return t;
 }
 

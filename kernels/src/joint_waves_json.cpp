@@ -18,9 +18,34 @@ json complex_json(const std::vector<std::complex<double>>& s) {
   return {{"re", re}, {"im", im}, {"amplitude", amp}};
 }
 
+// Fields of the waves file, read so that a missing key or a null (a NaN as
+// JSON writes it) is refused with the key's name.
+double number_at(const json& j, const std::string& key, const std::string& where = "") {
+  if (!j.is_object() || !j.contains(key)) throw InputError("missing field '" + where + key + "'");
+  const auto& v = j[key];
+  if (!v.is_number())
+    throw InputError("field '" + where + key + "' = " + v.dump() + " is not a number");
+  return v.get<double>();
+}
+
+std::vector<double> numbers_at(const json& j, const std::string& key,
+                               const std::string& where = "") {
+  if (!j.is_object() || !j.contains(key)) throw InputError("missing field '" + where + key + "'");
+  const auto& v = j[key];
+  if (!v.is_array()) throw InputError("field '" + where + key + "' is not a list");
+  std::vector<double> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!v[k].is_number())
+      throw InputError("field '" + where + key + "[" + std::to_string(k) + "]' = " +
+                       v[k].dump() + " is not a number");
+    out.push_back(v[k].get<double>());
+  }
+  return out;
+}
+
 std::vector<std::complex<double>> complex_from(const json& j, const std::string& key) {
-  const auto re = j.at(key).at("re").get<std::vector<double>>();
-  const auto im = j.at(key).at("im").get<std::vector<double>>();
+  const auto re = numbers_at(j.at(key), "re", "spectra." + key + ".");
+  const auto im = numbers_at(j.at(key), "im", "spectra." + key + ".");
   if (re.size() != im.size()) throw InputError("spectrum '" + key + "' has re/im of unequal size");
   std::vector<std::complex<double>> s(re.size());
   for (std::size_t k = 0; k < re.size(); ++k) s[k] = {re[k], im[k]};
@@ -67,22 +92,25 @@ json to_json(const JointWaves& w) {
              {"unit", "m/s"}}}}};
 }
 
-JointWaves joint_waves_from_json(const json& j) {
-  if (j.value("mode", std::string()) != "joint")
-    throw InputError("the waves file is not an extract-waves result of mode \"joint\"");
+namespace {
+
+// A missing object (sections_m, spectra, ...) throws a json::exception
+// naming it; joint_waves_from_json turns it into bad input.
+JointWaves read_joint_waves(const json& j) {
   JointWaves w;
   const auto& s = j.at("sections_m");
-  w.h_input = s.at("input");
-  w.h_reflected = s.at("reflected");
-  w.h_transmitted = s.at("transmitted");
-  w.h_joint = s.at("joint");
-  w.c_p = j.at("c_p_m_s");
-  w.input_peak_time = j.at("input_peak_time_s");
-  w.t_input = j.at("window_start_s").at("input");
-  w.t_reflected = j.at("window_start_s").at("reflected");
-  w.t_transmitted = j.at("window_start_s").at("transmitted");
-  w.dt = j.at("dt_s");
-  w.frequency = j.at("frequency_Hz").get<std::vector<double>>();
+  w.h_input = number_at(s, "input", "sections_m.");
+  w.h_reflected = number_at(s, "reflected", "sections_m.");
+  w.h_transmitted = number_at(s, "transmitted", "sections_m.");
+  w.h_joint = number_at(s, "joint", "sections_m.");
+  w.c_p = number_at(j, "c_p_m_s");
+  w.input_peak_time = number_at(j, "input_peak_time_s");
+  const auto& starts = j.at("window_start_s");
+  w.t_input = number_at(starts, "input", "window_start_s.");
+  w.t_reflected = number_at(starts, "reflected", "window_start_s.");
+  w.t_transmitted = number_at(starts, "transmitted", "window_start_s.");
+  w.dt = number_at(j, "dt_s");
+  w.frequency = numbers_at(j, "frequency_Hz");
   const auto& sp = j.at("spectra");
   w.input = complex_from(sp, "input");
   w.reflected = complex_from(sp, "reflected");
@@ -93,11 +121,24 @@ JointWaves joint_waves_from_json(const json& j) {
                         &w.incident_at_reflected})
     if (v->size() != w.frequency.size())
       throw InputError("a spectrum in the waves file does not match 'frequency_Hz'");
-  w.input_wave = j.at("waves_m_s").at("input").get<std::vector<double>>();
-  w.reflected_wave = j.at("waves_m_s").at("reflected").get<std::vector<double>>();
-  w.transmitted_wave = j.at("waves_m_s").at("transmitted").get<std::vector<double>>();
+  const auto& waves = j.at("waves_m_s");
+  w.input_wave = numbers_at(waves, "input", "waves_m_s.");
+  w.reflected_wave = numbers_at(waves, "reflected", "waves_m_s.");
+  w.transmitted_wave = numbers_at(waves, "transmitted", "waves_m_s.");
   w.diagnostics = j.value("diagnostics", json::object());
   return w;
+}
+
+}  // namespace
+
+JointWaves joint_waves_from_json(const json& j) {
+  if (!j.is_object() || !j.contains("mode") || j["mode"] != "joint")
+    throw InputError("the waves file is not an extract-waves result of mode \"joint\"");
+  try {
+    return read_joint_waves(j);
+  } catch (const json::exception& e) {
+    throw InputError(std::string("the waves file has a missing or malformed field: ") + e.what());
+  }
 }
 
 }  // namespace bpm

@@ -100,7 +100,8 @@ json read_json_file(const std::string& path) {
   if (!in) throw InputError("cannot open '" + path + "'");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number such as 1e999 that no double holds
     throw InputError("'" + path + "' is not valid JSON: " + e.what());
   }
 }

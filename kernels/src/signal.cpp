@@ -7,7 +7,11 @@
 
 namespace bpm {
 
-std::size_t section_count(const Traces& t) { return t.meta.at("sections").size(); }
+std::size_t section_count(const Traces& t) {
+  if (!t.meta.contains("sections") || !t.meta["sections"].is_array())
+    throw InputError("the trace file's metadata has no 'sections' list");
+  return t.meta["sections"].size();
+}
 
 double section_height(const Traces& t, std::size_t section) {
   return t.meta.at("sections").at(section).at("height_m").get<double>();

@@ -1,0 +1,91 @@
+#include "io_values.hpp"
+
+#include <cmath>
+
+namespace bpm {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& path, const std::string& what, std::size_t item,
+                         const char* field, double value, const char* allowed) {
+  throw InputError("'" + path + "' is corrupt: " + what + " " + std::to_string(item) + " has " +
+                   field + " = " + number_text(value) + ", allowed " + allowed);
+}
+
+void finite(const std::string& path, const char* what, const char* field,
+            const std::vector<double>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k])) refuse(path, what, k, field, v[k], "a finite number");
+}
+
+// Radii, masses and inertias divide the forces: zero is as bad as negative.
+void positive(const std::string& path, const char* field, const std::vector<double>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!(v[k] > 0.0 && std::isfinite(v[k]))) refuse(path, "ball", k, field, v[k], "(0, inf)");
+}
+
+void check_groups(const std::string& path, const Model& m) {
+  const std::size_t bits = m.groups.names.size();
+  const GroupMask named = bits >= 32 ? ~GroupMask{0} : (GroupMask{1} << bits) - 1;
+  const auto& g = m.particles.groups;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (g[k] & ~named)
+      throw InputError("'" + path + "' is corrupt: ball " + std::to_string(k) +
+                       " has group mask " + std::to_string(g[k]) + ", allowed bits [0, " +
+                       std::to_string(bits) + ") (the file names " + std::to_string(bits) +
+                       " groups)");
+  for (std::size_t k = 0; k < m.pair_rules.size(); ++k)
+    if (m.pair_rules[k].law >= m.laws.size())
+      throw InputError("'" + path + "' is corrupt: pair rule " + std::to_string(k) + " has law " +
+                       std::to_string(m.pair_rules[k].law) + ", allowed [0, " +
+                       std::to_string(m.laws.size()) + ")");
+}
+
+}  // namespace
+
+void check_state_values(const std::string& path, const Model& m) {
+  const auto& p = m.particles;
+  finite(path, "ball", "x", p.x);
+  finite(path, "ball", "y", p.y);
+  finite(path, "ball", "theta", p.theta);
+  finite(path, "ball", "vx", p.vx);
+  finite(path, "ball", "vy", p.vy);
+  finite(path, "ball", "omega", p.omega);
+  positive(path, "radius", p.radius);
+  positive(path, "mass", p.mass);
+  positive(path, "inertia", p.inertia);
+  check_groups(path, m);
+  const auto& c = m.contacts;
+  finite(path, "contact", "shear_force", c.shear_force);
+  for (const auto& slot : c.bond) finite(path, "contact", "bond history", slot);
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c.bonded[k] > 1) refuse(path, "contact", k, "bonded", c.bonded[k], "0 or 1");
+}
+
+void check_trace_values(const std::string& path, const Traces& t) {
+  if (!std::isfinite(t.t0))
+    throw InputError("'" + path + "' is corrupt: t0_s = " + number_text(t.t0) +
+                     ", allowed a finite number");
+  if (!(t.dt > 0.0 && std::isfinite(t.dt)))
+    throw InputError("'" + path + "' is corrupt: dt_s = " + number_text(t.dt) +
+                     ", allowed (0, inf)");
+  for (std::size_t c = 0; c < t.data.size(); ++c)
+    for (std::size_t s = 0; s < t.data[c].size(); ++s)
+      if (!std::isfinite(t.data[c][s]))
+        throw InputError("'" + path + "' is corrupt: channel '" + t.names[c] + "' sample " +
+                         std::to_string(s) + " = " + number_text(t.data[c][s]) +
+                         ", allowed a finite number");
+}
+
+void check_counts_fit(const std::string& path, std::uint64_t count_a, std::size_t bytes_a,
+                      std::uint64_t count_b, std::size_t bytes_b, std::size_t payload) {
+  // by division, so that a corrupted count cannot overflow the product
+  const bool fits = count_a <= payload / bytes_a &&
+                    (bytes_b == 0 || count_b <= (payload - count_a * bytes_a) / bytes_b);
+  if (!fits)
+    throw InputError("'" + path + "' is truncated or corrupt: its header counts " +
+                     std::to_string(count_a) + " and " + std::to_string(count_b) +
+                     " items, more than its " + std::to_string(payload) + "-byte payload holds");
+}
+
+}  // namespace bpm

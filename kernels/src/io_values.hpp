@@ -1,0 +1,22 @@
+// Field checks of a loaded state or trace file (io.cpp). The checksum only
+// proves that the bytes are the ones written; these checks refuse a file
+// whose values no run could have written (NaN, a negative mass, a group bit
+// with no name), so a bad artefact stops at the reader, not deep in a step.
+#pragma once
+#include <string>
+
+#include "bpm/io.hpp"
+
+namespace bpm {
+
+// Throw InputError naming the file, the field, the item, the value and the
+// allowed range.
+void check_state_values(const std::string& path, const Model& m);
+void check_trace_values(const std::string& path, const Traces& t);
+
+// Header counts that the payload cannot hold (each count times the bytes of
+// one item) are refused before any array is sized by them.
+void check_counts_fit(const std::string& path, std::uint64_t count_a, std::size_t bytes_a,
+                      std::uint64_t count_b, std::size_t bytes_b, std::size_t payload);
+
+}  // namespace bpm
