@@ -9,3 +9,9 @@ target_compile_definitions(unit_tests PRIVATE
   BPM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   BPM_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The readers' fuzz harness, 500 inputs without sanitizers as a smoke test;
+# tests/fuzz/run_fuzz.sh builds it with ASan and UBSan and runs 10,000.
+add_executable(fuzz_readers ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
+target_link_libraries(fuzz_readers PRIVATE bpm)
+add_test(NAME fuzz_readers_smoke COMMAND fuzz_readers 500 7)

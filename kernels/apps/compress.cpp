@@ -48,9 +48,17 @@ int main(int argc, char** argv) {
     const auto j = bpm::read_json_file(params);
     const Mode& mode = find_mode(bpm::require_string(j, "mode"));
     auto model = bpm::load_state(state);
-    std::filesystem::create_directories(out_dir);
-    const auto result = mode.run(model, j, out_dir);
-    bpm::save_state(out_dir + "/state.bin", model);
-    bpm::write_json_atomically(out_dir + "/result.json", result);
+    // the modes read their parameters in run(), after the directory exists:
+    // a refusal removes it again if it made it and it stayed empty
+    const bool made = std::filesystem::create_directories(out_dir);
+    try {
+      const auto result = mode.run(model, j, out_dir);
+      bpm::save_state(out_dir + "/state.bin", model);
+      bpm::write_json_atomically(out_dir + "/result.json", result);
+    } catch (...) {
+      std::error_code ec;  // remove() leaves a directory that is not empty
+      if (made) std::filesystem::remove(out_dir, ec);
+      throw;
+    }
   });
 }

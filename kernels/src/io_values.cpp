@@ -18,10 +18,12 @@ void finite(const std::string& path, const char* what, const char* field,
     if (!std::isfinite(v[k])) refuse(path, what, k, field, v[k], "a finite number");
 }
 
-// Radii, masses and inertias divide the forces: zero is as bad as negative.
+// Radii, masses and inertias divide the forces: zero is as bad as negative,
+// and a subnormal one has an infinite inverse (the fuzz harness found one).
 void positive(const std::string& path, const char* field, const std::vector<double>& v) {
   for (std::size_t k = 0; k < v.size(); ++k)
-    if (!(v[k] > 0.0 && std::isfinite(v[k]))) refuse(path, "ball", k, field, v[k], "(0, inf)");
+    if (!(v[k] > 0.0 && std::isnormal(v[k])))
+      refuse(path, "ball", k, field, v[k], "(0, inf), a normal double (1/value finite)");
 }
 
 void check_groups(const std::string& path, const Model& m) {
@@ -66,9 +68,9 @@ void check_trace_values(const std::string& path, const Traces& t) {
   if (!std::isfinite(t.t0))
     throw InputError("'" + path + "' is corrupt: t0_s = " + number_text(t.t0) +
                      ", allowed a finite number");
-  if (!(t.dt > 0.0 && std::isfinite(t.dt)))
+  if (!(t.dt > 0.0 && std::isnormal(t.dt)))  // analyses divide by it
     throw InputError("'" + path + "' is corrupt: dt_s = " + number_text(t.dt) +
-                     ", allowed (0, inf)");
+                     ", allowed (0, inf), a normal double");
   for (std::size_t c = 0; c < t.data.size(); ++c)
     for (std::size_t s = 0; s < t.data[c].size(); ++s)
       if (!std::isfinite(t.data[c][s]))

@@ -1,0 +1,187 @@
+// Bad-input catalogue, parameter files: for every executable a missing key,
+// a wrong type, an out-of-range number, a number no double holds (1e999), a
+// non-finite number spelt as a string, an unknown key and a bad enum string.
+// Each is refused with exit 2 and one line naming the key, the value and the
+// allowed range.
+#include "catalogue_helpers.hpp"
+
+using namespace catalogue;
+using cli_test::extract_params;
+using cli_test::inject_params;
+using cli_test::packing_params;
+
+namespace {
+
+// j with `key` set to `value` (or removed, for a null value).
+json with(json j, const std::string& key, const json& value) {
+  if (value.is_null()) j.erase(key);
+  else j[key] = value;
+  return j;
+}
+
+// A value that appears once in a dump, replaced by raw JSON text.
+constexpr double kSentinel = 12345.5;
+
+Case packing(const std::string& name, const json& j, std::vector<std::string> needles) {
+  return {name, "packing", {{"p.json", text(j)}}, "--params p.json --out o.state --report r.json",
+          2, std::move(needles)};
+}
+Case packing_spelt(const std::string& name, const std::string& key, const std::string& raw,
+                   std::vector<std::string> needles) {
+  return {name, "packing", {{"p.json", spelt(with(packing_params(), key, kSentinel), "12345.5", raw)}},
+          "--params p.json --out o.state --report r.json", 2, std::move(needles)};
+}
+
+json uniaxial() {
+  return {{"mode", "uniaxial"}, {"stresses_Pa", {1e6, 2e6}}, {"equilibrium_ratio", 1e-3},
+          {"damping", 0.7}, {"max_steps_per_increment", 1000}};
+}
+Case compress(const std::string& name, const std::function<std::string()>& params,
+              std::vector<std::string> needles) {
+  return {name, "compress", {{"c.json", params}, {"in.state", Catalogue::state}},
+          "--params c.json --state in.state --out-dir out", 2, std::move(needles)};
+}
+
+Case inject(const std::string& name, const std::function<std::string()>& params,
+            std::vector<std::string> needles) {
+  return {name, "dynamic-inject", {{"w.json", params}, {"in.state", Catalogue::state}},
+          "--params w.json --state in.state --traces o.trace --summary s.json", 2,
+          std::move(needles)};
+}
+
+Case extract(const std::string& name, const std::function<std::string()>& params,
+             std::vector<std::string> needles) {
+  return {name, "extract-waves", {{"x.json", params}, {"in.trace", Catalogue::trace}},
+          "--params x.json --traces in.trace --reference in.trace --out o.json", 2,
+          std::move(needles)};
+}
+json joint_extract() {
+  return {{"mode", "joint"},       {"input_section", 0},    {"reflected_section", 1},
+          {"transmitted_section", 2}, {"joint_height_m", 0.03}, {"c_p_m_s", 5000.0},
+          {"window_pre_s", 2e-5},  {"window_length_s", 6e-5}, {"taper", 0.05},
+          {"pad_factor", 4},       {"f_max_Hz", 2e5}};
+}
+
+json ddt() { return {{"rho_kg_m3", 2977.0}, {"c_p_m_s", 5000.0}, {"band_fraction", 0.1}}; }
+// fit-ddt reads its parameters first: the waves file is not reached.
+Case fit(const std::string& name, const std::function<std::string()>& params,
+         std::vector<std::string> needles) {
+  return {name, "fit-ddt", {{"f.json", params}}, "--params f.json --waves none.json --out o.json",
+          2, std::move(needles)};
+}
+// Good parameters, a bad waves file.
+Case fit_waves(const std::string& name, const json& waves, std::vector<std::string> needles) {
+  return {name, "fit-ddt", {{"f.json", text(ddt())}, {"w.json", text(waves)}},
+          "--params f.json --waves w.json --out o.json", 2, std::move(needles)};
+}
+json joint_waves_stub() {
+  return {{"mode", "joint"}, {"sections_m", {{"input", 0.01}, {"reflected", 0.02},
+                                             {"transmitted", 0.04}, {"joint", 0.03}}}};
+}
+
+// JSON writes a NaN as null.
+json null_c_p() {
+  auto j = joint_waves_stub();
+  j["c_p_m_s"] = nullptr;
+  return j;
+}
+
+std::vector<Case> cases() {
+  const auto p = packing_params();
+  std::vector<Case> c = {
+      packing("PackingMissingKey", with(p, "kn_N_per_m", nullptr),
+              {"missing parameter 'kn_N_per_m'"}),
+      packing("PackingWrongType", with(p, "friction", "0.5"),
+              {"'friction' = \"0.5\" is not a number"}),
+      packing("PackingOutOfRange", with(p, "kn_N_per_m", -1.0),
+              {"'kn_N_per_m' = -1", "out of range (0, 1e+15]"}),
+      packing("PackingRadiusAboveItsBound", with(p, "radius_m", 2.0), {"'radius_m' = 2", "(0, 1]"}),
+      packing_spelt("PackingNumberOverflow", "radius_m", "1e999",
+                    {"p.json", "not valid JSON", "number overflow", "1e999"}),
+      packing_spelt("PackingLiteralNaN", "radius_m", "NaN", {"p.json", "not valid JSON"}),
+      packing("PackingNaNAsString", with(p, "radius_m", "NaN"),
+              {"'radius_m' = \"NaN\" is not a number"}),
+      packing("PackingInfinityAsString", with(p, "height_m", "Infinity"),
+              {"'height_m' = \"Infinity\" is not a number"}),
+      packing("PackingUnknownKey", with(p, "kn_N_m", 1.0), {"unknown parameter 'kn_N_m'", "allowed:"}),
+      packing("PackingBadKind", with(p, "kind", "square"),
+              {"'kind' = \"square\"", "rectangular, hexagonal"}),
+
+      compress("CompressMissingMode", text(with(uniaxial(), "mode", nullptr)),
+               {"missing parameter 'mode'"}),
+      compress("CompressBadMode", text(with(uniaxial(), "mode", "triaxial")),
+               {"'mode' = \"triaxial\"", "uniaxial, joint"}),
+      compress("CompressModeWrongType", text(with(uniaxial(), "mode", 3)),
+               {"'mode' = 3 is not a string"}),
+      compress("CompressUnknownKey", text(with(uniaxial(), "stress_Pa", 1e6)),
+               {"unknown parameter 'stress_Pa'"}),
+      compress("CompressOutOfRange", text(with(uniaxial(), "damping", 1.5)),
+               {"'damping' = 1.5", "[0, 0.99]"}),
+      compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
+               {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
+      compress("CompressNumberOverflow",
+               spelt(with(uniaxial(), "damping", kSentinel), "12345.5", "-1e999"),
+               {"c.json", "not valid JSON", "number overflow"}),
+
+      inject("InjectMissingKey", text(with(inject_params(), "duration_s", nullptr)),
+             {"missing parameter 'duration_s'"}),
+      inject("InjectWrongType", text(with(inject_params(), "record_every", "2")),
+             {"'record_every' = \"2\" is not a number"}),
+      inject("InjectOutOfRange", text(with(inject_params(), "amplitude_m_s", 1000.0)),
+             {"'amplitude_m_s' = 1000", "(0, 100]"}),
+      inject("InjectNotAnInteger", text(with(inject_params(), "probes_per_section", 2.5)),
+             {"'probes_per_section' = 2.5", "integer in [1, 1000]"}),
+      inject("InjectNumberOverflow",
+             spelt(with(inject_params(), "dt_s", kSentinel), "12345.5", "1e999"),
+             {"w.json", "not valid JSON", "1e999"}),
+      inject("InjectInfinityAsString", text(with(inject_params(), "duration_s", "Infinity")),
+             {"'duration_s' = \"Infinity\" is not a number"}),
+      inject("InjectUnknownKey", text(with(inject_params(), "absorb_c", 1.0)),
+             {"unknown parameter 'absorb_c'"}),
+      inject("InjectBadMode", text(with(inject_params(), "mode", "joints")),
+             {"'mode' = \"joints\" is not joint"}),
+      inject("InjectTimestepAboveCritical", text(with(inject_params(), "dt_s", 1e-6)),
+             {"dt = 1e-06 s", "critical timestep", "allowed range (0, "}),
+
+      extract("ExtractMissingKey", text(with(extract_params(), "reference_section", nullptr)),
+              {"missing parameter 'reference_section'"}),
+      extract("ExtractWrongType", text(with(extract_params(), "reference_section", "0")),
+              {"'reference_section' = \"0\" is not a number"}),
+      extract("ExtractOutOfRange", text(with(extract_params(), "reference_section", 5)),
+              {"'reference_section' = 5", "[0, 1]"}),
+      extract("ExtractNumberOverflow",
+              spelt(with(extract_params(), "reference_section", kSentinel), "12345.5", "1e999"),
+              {"x.json", "not valid JSON"}),
+      extract("ExtractUnknownKey", text(with(extract_params(), "reference", 0)),
+              {"unknown parameter 'reference'"}),
+      extract("ExtractBadMode", text(with(extract_params(), "mode", "fast")),
+              {"'mode' = \"fast\"", "speed, joint, reflection"}),
+      extract("ExtractSpeedSectionsNotAPair", text(with(extract_params(), "speed_sections", 1)),
+              {"'speed_sections' must be a list of two section indices"}),
+      extract("ExtractJointTaperOutOfRange", text(with(joint_extract(), "taper", 2.0)),
+              {"'taper' = 2", "[0, 1]"}),
+
+      fit("FitMissingKey", text(with(ddt(), "rho_kg_m3", nullptr)), {"missing parameter 'rho_kg_m3'"}),
+      fit("FitWrongType", text(with(ddt(), "c_p_m_s", "fast")),
+          {"'c_p_m_s' = \"fast\" is not a number"}),
+      fit("FitOutOfRange", text(with(ddt(), "band_fraction", 1.5)),
+          {"'band_fraction' = 1.5", "[0.0001, 0.99]"}),
+      fit("FitNumberOverflow", spelt(with(ddt(), "c_p_m_s", kSentinel), "12345.5", "1e999"),
+          {"f.json", "not valid JSON"}),
+      fit("FitUnknownKey", text(with(ddt(), "rho", 1.0)), {"unknown parameter 'rho'"}),
+      fit_waves("FitWavesOfAnotherMode", {{"mode", "speed"}},
+                {"'w.json'", "not an extract-waves result of mode \"joint\""}),
+      fit_waves("FitWavesMissingField", joint_waves_stub(),
+                {"'w.json'", "missing field 'c_p_m_s'"}),
+      fit_waves("FitWavesNaNWrittenAsNull", null_c_p(), {"'w.json'", "field 'c_p_m_s' = null is not a number"}),
+  };
+  return c;
+}
+
+class ParamsCatalogue : public Catalogue {};
+
+TEST_P(ParamsCatalogue, IsRefused) { expect_refused(GetParam(), dir.path); }
+
+INSTANTIATE_TEST_SUITE_P(BadParams, ParamsCatalogue, ::testing::ValuesIn(cases()), case_name);
+
+}  // namespace

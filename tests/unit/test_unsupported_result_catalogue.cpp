@@ -1,0 +1,116 @@
+// Bad-input catalogue, analyses that cannot support their result: good
+// files whose records hold no arrival, peak at an end of the record or are
+// too short (extract-waves), and joint spectra in which no joint is seen
+// (fit-ddt). Exit 3, one line "<exe>: stopped: " naming the file and why.
+// Two runs on good records show that the same tools accept what they should.
+#include "bpm/joint_waves.hpp"
+#include "catalogue_helpers.hpp"
+
+using namespace catalogue;
+
+namespace {
+
+Case speed(const std::string& name, const std::function<double(double)>& shape,
+           std::vector<std::string> needles, std::size_t samples = 400) {
+  return {name, "extract-waves",
+          {{"x.json", text(cli_test::extract_params())},
+           {"in.trace", [shape, samples] { return trace_bytes(section_traces(shape, samples)); }}},
+          "--params x.json --traces in.trace --out o.json", 3, std::move(needles)};
+}
+
+double pulse(double t) { return ricker(t - 2e-5); }
+
+// A joint run's sections at 0.01 (input), 0.02 (reflected) and 0.04 m
+// (transmitted) around a joint at 0.03 m, c_p = 5000 m/s: the transmitted
+// wave is T times the pulse, the reflected one R times it.
+bpm::Traces joint_traces(double T, double R) {
+  bpm::Traces t;
+  t.dt = 1e-7;
+  const double c = 5000.0, heights[] = {0.01, 0.02, 0.04};
+  for (std::size_t s = 0; s < 3; ++s) {
+    const double h = heights[s];
+    t.meta["sections"].push_back({{"height_m", h}, {"ball_ids", {s}}});
+    t.names.push_back("s" + std::to_string(s) + "p0_vy");
+    t.data.emplace_back(2000);
+    for (std::size_t n = 0; n < 2000; ++n) {
+      const double time = t.dt * static_cast<double>(n);
+      double v = (s == 2 ? T : 1.0) * pulse(time - h / c);
+      if (s == 1) v += R * pulse(time - (2 * 0.03 - h) / c);
+      t.data.back()[n] = v;
+    }
+  }
+  return t;
+}
+
+json joint_extract() {
+  return {{"mode", "joint"},       {"input_section", 0},    {"reflected_section", 1},
+          {"transmitted_section", 2}, {"joint_height_m", 0.03}, {"c_p_m_s", 5000.0},
+          {"window_pre_s", 2e-5},  {"window_length_s", 6e-5}, {"taper", 0.05},
+          {"pad_factor", 4},       {"f_max_Hz", 2e5}};
+}
+
+// What extract-waves' joint mode writes for a run and its intact reference.
+std::string joint_waves(double T, double R) {
+  const auto w = bpm::extract_joint_waves(joint_traces(T, R), joint_traces(1.0, 0.0),
+                                          bpm::JointWaveParams::from_json(joint_extract()));
+  return bpm::to_json(w).dump();
+}
+
+Case fit(const std::string& name, double T, double R, std::vector<std::string> needles) {
+  const json p = {{"rho_kg_m3", 2977.0}, {"c_p_m_s", 5000.0}, {"band_fraction", 0.1}};
+  return {name, "fit-ddt", {{"f.json", text(p)}, {"w.json", [T, R] { return joint_waves(T, R); }}},
+          "--params f.json --waves w.json --out o.json", 3, std::move(needles)};
+}
+
+std::vector<Case> cases() {
+  return {
+      speed("ExtractNoArrival", [](double) { return 0.0; },
+            {"'in.trace' section 0: no arrival: the peak vy is 0 m/s, allowed > 0"}),
+      speed("ExtractOnlyDownwardMotion", [](double t) { return -std::abs(pulse(t)) - 1e-9; },
+            {"'in.trace' section 0: no arrival"}),
+      speed("ExtractPeakAtTheRecordsEnd", [](double t) { return t; },
+            {"section 0: the peak of vy is at the record's last sample", "allowed inside (0, 399)"}),
+      speed("ExtractPeakAtTheRecordsStart", [](double t) { return std::exp(-t / 1e-6); },
+            {"section 0: the peak of vy is at the record's first sample (t = 0 s)"}),
+      speed("ExtractLastSectionAfterTheRecord", [](double t) { return ricker(t - 3.6e-5); },
+            {"'in.trace' section 1: the peak of vy is at the record's last sample"}),
+      speed("ExtractTooFewSamples", pulse, {"the record has 2 samples, an arrival needs at least 3"},
+            2),
+      fit("FitReferenceIsTheRun", 1.0, 0.0,
+          {"DDT fit of K_T: none of the", "band ratios lies in (0, 1) (first = 1)",
+           "is the reference the joint run itself?"}),
+      fit("FitTransmissionAboveOne", 1.5, 0.5, {"DDT fit of K_T: none of the", "(first = 1.5)"}),
+      fit("FitNoReflection", 0.7, 0.0, {"DDT fit of K_R: none of the", "(first = 0)"}),
+  };
+}
+
+class UnsupportedCatalogue : public Catalogue {};
+
+TEST_P(UnsupportedCatalogue, Stops) { expect_refused(GetParam(), dir.path); }
+
+INSTANTIATE_TEST_SUITE_P(UnsupportedResults, UnsupportedCatalogue, ::testing::ValuesIn(cases()),
+                         case_name);
+
+// The positive controls: the pulse records above, unedited, are analysed.
+TEST(UnsupportedCatalogueControls, GoodRecordsAreAnalysed) {
+  TempDir dir;
+  cli_test::write_text(dir.path / "x.json", cli_test::extract_params().dump());
+  cli_test::write_text(dir.path / "in.trace", trace_bytes(section_traces(pulse)));
+  const auto x = cli_test::run("extract-waves", "--params x.json --traces in.trace --out o.json",
+                               dir.path);
+  ASSERT_EQ(x.rc, 0) << x.err;
+  // sections 0.02 m apart, the pulse 4 us later at the second: 5000 m/s
+  const auto result = json::parse(cli_test::read_text(dir.path / "o.json"));
+  EXPECT_NEAR(result["speed_peak_m_s"].get<double>(), 5000.0, 1.0);
+
+  cli_test::write_text(dir.path / "f.json",
+                       json{{"rho_kg_m3", 2977.0}, {"c_p_m_s", 5000.0}, {"band_fraction", 0.1}}.dump());
+  cli_test::write_text(dir.path / "w.json", joint_waves(0.7, 0.5));
+  const auto f = cli_test::run("fit-ddt", "--params f.json --waves w.json --out d.json", dir.path);
+  ASSERT_EQ(f.rc, 0) << f.err;
+  const auto fit = json::parse(cli_test::read_text(dir.path / "d.json"));
+  EXPECT_GT(fit["K_T_Pa_per_m"].get<double>(), 0.0);
+  EXPECT_TRUE(std::isfinite(fit["K_R_Pa_per_m"].get<double>()));
+}
+
+}  // namespace
