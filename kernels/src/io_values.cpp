@@ -68,7 +68,8 @@ void check_trace_values(const std::string& path, const Traces& t) {
   if (!std::isfinite(t.t0))
     throw InputError("'" + path + "' is corrupt: t0_s = " + number_text(t.t0) +
                      ", allowed a finite number");
-  if (!(t.dt > 0.0 && std::isnormal(t.dt)))  // analyses divide by it
+  // analyses divide by dt; a record without samples has none to space
+  if (t.samples() > 0 && !(t.dt > 0.0 && std::isnormal(t.dt)))
     throw InputError("'" + path + "' is corrupt: dt_s = " + number_text(t.dt) +
                      ", allowed (0, inf), a normal double");
   for (std::size_t c = 0; c < t.data.size(); ++c)

@@ -62,7 +62,8 @@ std::string state_fault(const bpm::Model& m) {
 }
 
 std::string trace_fault(const bpm::Traces& t) {
-  if (!std::isfinite(t.t0) || !(t.dt > 0.0 && std::isnormal(t.dt))) return "bad t0 or dt";
+  if (!std::isfinite(t.t0)) return "non-finite t0";
+  if (t.samples() > 0 && !(t.dt > 0.0 && std::isnormal(t.dt))) return "dt not in (0, inf)";
   if (t.data.size() != t.names.size()) return "channels and names differ";
   for (const auto& ch : t.data) {
     if (ch.size() != t.samples()) return "channels differ in length";

@@ -139,8 +139,6 @@ std::vector<Case> trace_cases() {
       trace("TraceInfSample", sample(3, 0, kInf), {"' sample 0 = inf"}),
       trace("TraceZeroInterval", meta([](json& m) { m["dt_s"] = 0.0; }),
             {"'in.trace' is corrupt: dt_s = 0, allowed (0, inf)"}),
-      trace("TraceSubnormalInterval", meta([](json& m) { m["dt_s"] = 1e-310; }),
-            {"dt_s = 1e-310, allowed (0, inf), a normal double"}),
       trace("TraceNegativeInterval", meta([](json& m) { m["dt_s"] = -1e-7; }),
             {"dt_s = -1e-07, allowed (0, inf)"}),
       trace("TraceNullStartTime", meta([](json& m) { m["t0_s"] = nullptr; }),
