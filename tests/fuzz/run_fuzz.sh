@@ -8,13 +8,13 @@ cd "$(dirname "$0")/../.."
 out=${BPM_FUZZ_DIR:-build/fuzz}
 mkdir -p "$out"
 flags=(-std=c++20 -O1 -g -march=native -Wno-psabi -fno-omit-frame-pointer
-       -fsanitize=address,undefined -fno-sanitize-recover=undefined -Ikernels/include -Ikernels/src)
+       -fsanitize=address,undefined -fno-sanitize-recover=undefined -Ikernels/include -Ikernels/src/core)
 # each object is rebuilt only when its source or a header is newer
 objects=()
-for src in tests/fuzz/fuzz_readers.cpp kernels/src/{io,io_values,params,laws,state}.cpp; do
+for src in tests/fuzz/fuzz_readers.cpp kernels/src/core/{io,io_values,params,laws,state}.cpp; do
   obj="$out/$(basename "$src" .cpp).o"
   newest=$(ls -t "$src" kernels/include/bpm/*.hpp kernels/include/bpm/laws/*.hpp \
-           kernels/src/io_values.hpp tests/fuzz/*.hpp | head -1)
+           kernels/src/core/io_values.hpp tests/fuzz/*.hpp | head -1)
   if [[ ! -f "$obj" || "$newest" -nt "$obj" ]]; then g++ "${flags[@]}" -c "$src" -o "$obj"; fi
   objects+=("$obj")
 done
