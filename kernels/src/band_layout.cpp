@@ -75,7 +75,12 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n, bool octets_allowed) {
   }
   L.chunk_first_band.push_back(bands);
   const auto nc = static_cast<std::uint32_t>(c.size());
-  auto is_seam = [&](std::size_t k) { return chunk_of[c.i[k]] != chunk_of[c.j[k]]; };
+  // Contacts across an x period join the seams: they are computed contact by
+  // contact with their image (ContactKernel::seam), and the lane paths never
+  // see one (docs/periodic_boundaries.md#step-loop).
+  auto is_seam = [&](std::size_t k) {
+    return chunk_of[c.i[k]] != chunk_of[c.j[k]] || c.image[k] != 0;
+  };
   // 1. (i, j) order, seams last; slots from each ball's contacts in j order
   std::vector<std::size_t> idx(nc);
   std::iota(idx.begin(), idx.end(), std::size_t{0});

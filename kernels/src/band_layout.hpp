@@ -14,6 +14,8 @@
 // Each block of contact forces is added to the balls' accumulators right
 // after it is computed (contact_scatter.hpp), in this contact order, which
 // depends on N and the contacts only, never on the thread count.
+// The contacts of an x-periodic model that cross its seam (a non-zero image)
+// are seams too, whatever their chunks: the lane paths never see one.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -22,14 +22,14 @@ struct BallStateT {
 };
 using BallState = BallStateT<double>;
 
-// One contact between balls a (= i) and b (= j), given their states: the
-// geometry of the contact, then the law, then the forces in the global
-// frame. The history is updated in place.
+// One contact between balls a (= i) and b (= j), given their states and
+// the branch (dx, dy) from a's centre to b's: the geometry of the contact,
+// then the law, then the forces in the global frame. The history is updated
+// in place.
 template <class Law, class T, class M>
-[[gnu::always_inline]] inline PairForceT<T> pair_force(const Law& law, const BallStateT<T>& a,
-                                                       const BallStateT<T>& b, double dt,
-                                                       ContactHistoryT<T, M>& h) {
-  const T dx = b.x - a.x, dy = b.y - a.y;
+[[gnu::always_inline]] inline PairForceT<T> branch_force(const Law& law, const BallStateT<T>& a,
+                                                         const BallStateT<T>& b, T dx, T dy,
+                                                         double dt, ContactHistoryT<T, M>& h) {
   const T d = lane_sqrt(dx * dx + dy * dy);
   const T inv_d = 1.0 / d;
   const T nx = dx * inv_d, ny = dy * inv_d;
@@ -51,6 +51,15 @@ template <class Law, class T, class M>
     f.mj += r.moment;
   }
   return f;
+}
+
+// The branch from the two centres: every contact but those across the seam
+// of an x-periodic model (ContactKernel::seam).
+template <class Law, class T, class M>
+[[gnu::always_inline]] inline PairForceT<T> pair_force(const Law& law, const BallStateT<T>& a,
+                                                       const BallStateT<T>& b, double dt,
+                                                       ContactHistoryT<T, M>& h) {
+  return branch_force(law, a, b, b.x - a.x, b.y - a.y, dt, h);
 }
 
 // The lane paths keep the shear force and the bond flag in registers.
@@ -76,18 +85,27 @@ struct ContactKernel {
   std::array<double*, kBondSlots> bond;
   const ContactLaw* laws;
   double dt;
+  // x-periodic models: each contact's x image and the period (m); the band
+  // layout sends every contact with an image to the seams (band_layout.cpp)
+  const std::int8_t* image = nullptr;
+  double period = 0.0;
 
   BallState ball(std::uint32_t q) const {
     return {x[q], y[q], vx[q], vy[q], omega[q], radius[q]};
   }
   // Contact k between balls i and cj[k], with a known law type: its history
   // from the contact list, and back.
+  // The branch gets dx_shift (m) added along x.
   template <class Law>
-  PairForce eval(const Law& law, std::uint32_t i, std::size_t k) const {
+  PairForce eval(const Law& law, std::uint32_t i, std::size_t k, double dx_shift = 0.0) const {
     ContactHistory h{shear[k], bonded[k] != 0};
     if constexpr (Law::kCarriesBond)
       for (int s = 0; s < kBondSlots; ++s) h.bond[s] = bond[s][k];
-    const PairForce f = pair_force(law, ball(i), ball(cj[k]), dt, h);
+    const BallState a = ball(i), b = ball(cj[k]);
+    // no shift: the branch exactly as pair_force forms it, so that the
+    // contacts of other models keep every bit
+    const double dx = dx_shift != 0.0 ? (b.x - a.x) + dx_shift : b.x - a.x;
+    const PairForce f = branch_force(law, a, b, dx, b.y - a.y, dt, h);
     shear[k] = h.shear_force;
     bonded[k] = h.bonded;
     if constexpr (Law::kCarriesBond)
@@ -97,6 +115,11 @@ struct ContactKernel {
   // Any law, chosen per contact from the law table.
   PairForce operator()(std::uint32_t i, std::size_t k) const {
     return std::visit([&](const auto& law) { return eval(law, i, k); }, laws[law_id[k]]);
+  }
+  // A seam contact: between chunks, or across the x period with its image.
+  PairForce seam(std::uint32_t i, std::size_t k) const {
+    const double shift = image && image[k] ? image[k] * period : 0.0;
+    return std::visit([&](const auto& law) { return eval(law, i, k, shift); }, laws[law_id[k]]);
   }
 };
 

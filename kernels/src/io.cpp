@@ -149,6 +149,9 @@ void save_state(const std::string& path, const Model& m) {
   for (const auto& law : m.laws) meta["laws"].push_back(law_to_json(law));
   for (const auto& r : m.pair_rules)
     meta["pair_rules"].push_back({{"a", r.a}, {"b", r.b}, {"law", r.law}});
+  // only periodic models carry the period and the images: other files keep their bytes
+  if (m.periodic_x.on())
+    meta["periodic_x"] = {{"x0_m", m.periodic_x.x0}, {"width_m", m.periodic_x.width}};
   const auto& p = m.particles;
   const auto& c = m.contacts;
   Writer w;
@@ -160,6 +163,7 @@ void save_state(const std::string& path, const Model& m) {
   w.array(c.i); w.array(c.j); w.array(c.shear_force); w.array(c.bonded); w.array(c.law);
   if (carries_bond(m.laws))
     for (const auto& slot : c.bond) w.array(slot);
+  if (m.periodic_x.on()) w.array(c.image);
   write_file_atomically(path, pack("BPMSTATE", kStateVersion, p.size(), c.size(), w.bytes));
 }
 
@@ -176,6 +180,8 @@ Model load_state(const std::string& path) {
     for (const auto& rule : meta.at("pair_rules"))
       m.pair_rules.push_back({rule.at("a"), rule.at("b"), rule.at("law")});
     m.meta = meta.at("model");
+    if (meta.contains("periodic_x"))
+      m.periodic_x = {meta["periodic_x"].at("x0_m"), meta["periodic_x"].at("width_m")};
   } catch (const json::exception& e) {
     throw InputError("'" + path + "' has unreadable metadata: " + e.what());
   }
@@ -195,6 +201,8 @@ Model load_state(const std::string& path) {
     if (carries_bond(m.laws)) r.array(slot, nc);
     else slot.assign(nc, 0.0);
   }
+  if (m.periodic_x.on()) r.array(c.image, nc);
+  else c.image.assign(nc, 0);
   if (r.pos != payload.size()) throw InputError("'" + path + "' has trailing bytes");
   for (std::size_t k = 0; k < nc; ++k)
     if (c.i[k] >= n || c.j[k] >= n || c.i[k] >= c.j[k] || c.law[k] >= m.laws.size())

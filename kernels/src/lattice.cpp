@@ -6,10 +6,42 @@
 
 namespace bpm {
 
+namespace {
+
+// A periodic lattice repeats every W, so W must hold a whole number n of
+// diameters; four at least, so that the neighbour search sees three
+// distinct cells across it (neighbours.hpp).
+void check_periodic_width(const LatticeParams& p) {
+  const double d = 2.0 * p.radius, n = std::round(p.width / d);
+  if (n >= 4.0 && std::abs(p.width - n * d) <= 1e-9 * p.width) return;
+  const double lo = std::max(4.0, std::floor(p.width / d)), hi = std::max(lo + 1.0, std::ceil(p.width / d));
+  throw InputError("parameter 'width_m' = " + number_text(p.width) +
+                   " is not a whole number of disk diameters, which 'periodic_x' needs: "
+                   "width_m = n * 2 radius_m with n >= 4, e.g. " + number_text(lo * d) + " or " +
+                   number_text(hi * d));
+}
+
+// The centres of row k: n disks per row when periodic (the odd rows of the
+// hexagonal lattice start at x = 0, their first disk across the seam), else
+// as many as fit inside the width.
+void add_row(Particles& p, const LatticeParams& lp, int k, double row) {
+  const double r = lp.radius;
+  const bool odd_hex = lp.kind == "hexagonal" && k % 2 == 1;
+  double x0 = odd_hex ? 2.0 * r : r;
+  int cols = static_cast<int>(std::floor((lp.width - x0 - r) / (2.0 * r) + 1e-9)) + 1;
+  if (lp.periodic_x) {
+    x0 = odd_hex ? 0.0 : r;
+    cols = static_cast<int>(std::round(lp.width / (2.0 * r)));
+  }
+  for (int i = 0; i < cols; ++i) p.add(x0 + 2.0 * r * i, r + row * k, r, lp.rho_ball);
+}
+
+}  // namespace
+
 LatticeParams LatticeParams::from_json(const json& j) {
   reject_unknown_keys(j,
                       keys_and({"kind", "width_m", "height_m", "radius_m", "rho_ball_kg_m3",
-                                "strip_depth_m"},
+                                "strip_depth_m", "periodic_x"},
                                LinearBondedLaw::Params::kKeys),
                       "packing");
   LatticeParams p;
@@ -23,24 +55,25 @@ LatticeParams LatticeParams::from_json(const json& j) {
   p.rock = LinearBondedLaw::Params::from_json(j);
   p.rho_ball = require_positive(j, "rho_ball_kg_m3", 1e5);
   p.strip_depth = require_positive(j, "strip_depth_m", 1.0);
+  p.periodic_x = optional_bool(j, "periodic_x", false);
+  if (p.periodic_x) check_periodic_width(p);
   return p;
 }
 
 Model build_lattice(const LatticeParams& lp) {
+  if (lp.periodic_x) check_periodic_width(lp);
   Model m;
   m.laws.push_back(LinearBondedLaw{lp.rock});
+  if (lp.periodic_x) m.periodic_x = {0.0, lp.width};
   auto& p = m.particles;
   const double r = lp.radius;
   const bool hex = lp.kind == "hexagonal";
   const double row = hex ? std::sqrt(3.0) * r : 2.0 * r;  // m between row centres
   const int rows = static_cast<int>(std::floor((lp.height - 2.0 * r) / row + 1e-9)) + 1;
-  for (int k = 0; k < rows; ++k) {
-    const double x0 = (hex && k % 2 == 1) ? 2.0 * r : r;
-    const int cols = static_cast<int>(std::floor((lp.width - x0 - r) / (2.0 * r) + 1e-9)) + 1;
-    for (int i = 0; i < cols; ++i) p.add(x0 + 2.0 * r * i, r + row * k, r, lp.rho_ball);
-  }
-  // Every pair touching (to round-off) is bonded.
-  for (const auto& [i, j] : find_pairs(p, 1e-6 * r)) m.contacts.push(i, j, 0.0, 1, 0);
+  for (int k = 0; k < rows; ++k) add_row(p, lp, k, row);
+  // Every pair touching (to round-off) is bonded, across the seam too.
+  for (const auto& [i, j, image] : find_pairs(p, 1e-6 * r, m.periodic_x))
+    m.contacts.push(i, j, 0.0, 1, 0, image);
   assign_strips(m, lp.strip_depth);
   // Row by row of the lattice: the step loop then finds the same contacts
   // in the same slots for nearly every octet of balls (band_layout.hpp).
@@ -58,6 +91,7 @@ Model build_lattice(const LatticeParams& lp) {
              lp.rho_ball * (hex ? kPi / (2.0 * std::sqrt(3.0)) : kPi / 4.0)},
             {"c_p_analytic_m_s", lattice_cp(lp.kind, lp.rock.kn, lp.rock.ks, lp.rho_ball)},
             {"c_s_analytic_m_s", lattice_cs(lp.kind, lp.rock.kn, lp.rock.ks, lp.rho_ball)}};
+  if (lp.periodic_x) m.meta["periodic_x"] = true;  // other models keep their bytes
   return m;
 }
 
@@ -70,6 +104,7 @@ void assign_strips(Model& m, double depth) {
     const double r = p.radius[i];
     if (p.y[i] - r - b.ymin < depth) p.groups[i] |= bottom;
     if (b.ymax - (p.y[i] + r) < depth) p.groups[i] |= top;
+    if (m.periodic_x.on()) continue;  // no sides
     if (p.x[i] - r - b.xmin < depth) p.groups[i] |= left;
     if (b.xmax - (p.x[i] + r) < depth) p.groups[i] |= right;
   }

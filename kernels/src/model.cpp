@@ -5,6 +5,25 @@
 
 namespace bpm {
 
+double PeriodicX::wrap(double x) const {
+  if (!on()) return x;
+  const double shifted = x - width * std::floor((x - x0) / width);
+  // round-off of the floor can leave x0 + width itself: that is x0
+  return shifted >= x0 + width ? shifted - width : shifted;
+}
+
+std::int8_t PeriodicX::nearest_image(double dx) const {
+  return on() ? static_cast<std::int8_t>(-std::lround(dx / width)) : 0;
+}
+
+Branch contact_branch(const Model& m, std::size_t k) {
+  const auto& p = m.particles;
+  const auto i = m.contacts.i[k], j = m.contacts.j[k];
+  const double dx = p.x[j] - p.x[i];
+  const std::int8_t n = m.contacts.image[k];
+  return {n ? dx + n * m.periodic_x.width : dx, p.y[j] - p.y[i]};
+}
+
 std::uint8_t Model::law_for_pair(std::uint32_t i, std::uint32_t j) const {
   const GroupMask gi = particles.groups[i], gj = particles.groups[j];
   for (const auto& r : pair_rules)
@@ -84,8 +103,10 @@ std::uint32_t nearest_ball(const Particles& p, double x, double y) {
   return best;
 }
 
-static double overlap_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
-  return p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+static double overlap_of(const Model& m, std::size_t k) {
+  const auto& p = m.particles;
+  const Branch b = contact_branch(m, k);
+  return p.radius[m.contacts.i[k]] + p.radius[m.contacts.j[k]] - std::hypot(b.dx, b.dy);
 }
 
 // Per-ball sums of translational (kn+ks) and rotational (ks r^2) stiffness
@@ -100,7 +121,7 @@ static StiffnessSums stiffness_sums(const Model& m) {
   const auto& c = m.contacts;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto i = c.i[k], j = c.j[k];
-    if (!c.bonded[k] && overlap_of(p, i, j) <= 0.0) continue;
+    if (!c.bonded[k] && overlap_of(m, k) <= 0.0) continue;
     const auto b = law_stiffness(m.laws[c.law[k]], std::min(p.radius[i], p.radius[j]));
     s.translation[i] += b.normal + b.shear;
     s.translation[j] += b.normal + b.shear;
@@ -150,7 +171,7 @@ double spring_energy(const Model& m) {
   double e = 0.0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto i = c.i[k], j = c.j[k];
-    const double u = overlap_of(p, i, j);
+    const double u = overlap_of(m, k);
     const double r_min = std::min(p.radius[i], p.radius[j]);
     ContactHistory h{c.shear_force[k], c.bonded[k] != 0};
     for (int s = 0; s < kBondSlots; ++s) h.bond[s] = c.bond[s][k];

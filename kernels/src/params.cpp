@@ -69,6 +69,13 @@ std::string require_string(const json& j, const std::string& key) {
   return j.at(key).get<std::string>();
 }
 
+bool optional_bool(const json& j, const std::string& key, bool fallback) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  if (!j.at(key).is_boolean())
+    throw InputError("parameter '" + key + "' = " + j.at(key).dump() + " is not true or false");
+  return j.at(key).get<bool>();
+}
+
 std::vector<double> require_number_list(const json& j, const std::string& key, double lo,
                                         double hi) {
   if (!j.is_object() || !j.contains(key)) throw InputError("missing parameter '" + key + "'");

@@ -61,20 +61,20 @@ void Particles::set_density(std::size_t i, double rho_ball) {
 }
 
 void Contacts::clear() {
-  i.clear(); j.clear(); shear_force.clear(); bonded.clear(); law.clear();
+  i.clear(); j.clear(); shear_force.clear(); bonded.clear(); law.clear(); image.clear();
   for (auto& slot : bond) slot.clear();
 }
 
 void Contacts::push(std::uint32_t a, std::uint32_t b, double fs, std::uint8_t bond_flag,
-                    std::uint8_t law_id) {
+                    std::uint8_t law_id, std::int8_t x_image) {
   i.push_back(a); j.push_back(b); shear_force.push_back(fs);
-  bonded.push_back(bond_flag); law.push_back(law_id);
+  bonded.push_back(bond_flag); law.push_back(law_id); image.push_back(x_image);
   for (auto& slot : bond) slot.push_back(0.0);
 }
 
 void Contacts::push_from(const Contacts& from, std::size_t k, std::uint32_t a, std::uint32_t b) {
   i.push_back(a); j.push_back(b); shear_force.push_back(from.shear_force[k]);
-  bonded.push_back(from.bonded[k]); law.push_back(from.law[k]);
+  bonded.push_back(from.bonded[k]); law.push_back(from.law[k]); image.push_back(from.image[k]);
   for (int s = 0; s < kBondSlots; ++s) bond[s].push_back(from.bond[s][k]);
 }
 

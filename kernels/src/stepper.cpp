@@ -5,7 +5,8 @@
 // known, and no contact computed later (all with i >= e) reads a ball of the
 // band. Each ball therefore moves only after every force that reads its old
 // state is computed. Contacts whose j lies in a later chunk (seams) are
-// computed first, so chunks can be swept by different threads.
+// computed first, so chunks can be swept by different threads; so are the
+// contacts across the seam of an x-periodic model, with their x image.
 //
 // Layout (band_layout.hpp): contacts are stored band by band and, inside a
 // band, by slot, so eight consecutive contacts read their balls as windows,
@@ -171,7 +172,8 @@ void Stepper::compute_forces_and_advance() {
                                      c.j.data(),       c.law.data(),   c.shear_force.data(),
                                      c.bonded.data(),
                                      {c.bond[0].data(), c.bond[1].data(), c.bond[2].data()},
-                                     m_.laws.data(),   s_.dt};
+                                     m_.laws.data(),   s_.dt,
+                                     c.image.data(),   m_.periodic_x.width};
   const detail::BallArrays balls{{p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
                                   p.omega.data(), p.radius.data()}};
   const detail::Accumulators acc = acc_;
@@ -192,7 +194,7 @@ void Stepper::compute_forces_and_advance() {
 #pragma omp for schedule(static)
     for (long s = 0; s < n_seams; ++s) {
       const auto k = L.seams[s];
-      const auto f = kernel(ci[k], k);
+      const auto f = kernel.seam(ci[k], k);  // with the x image of a periodic seam
       seam_force[4 * s] = f.fx;
       seam_force[4 * s + 1] = f.fy;
       seam_force[4 * s + 2] = f.mi;

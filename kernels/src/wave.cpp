@@ -16,7 +16,7 @@ double Ricker::operator()(double t) const {
 WaveTestParams WaveTestParams::from_json(const json& j) {
   reject_unknown_keys(j, {"frequency_Hz", "amplitude_m_s", "shift_periods", "dt_s", "duration_s",
                           "sections_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
-                          "record_every"},
+                          "record_every", "polarization"},
                       "dynamic-inject");
   WaveTestParams w;
   w.frequency = require_positive(j, "frequency_Hz", 1e8);
@@ -29,6 +29,12 @@ WaveTestParams WaveTestParams::from_json(const json& j) {
   w.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
   w.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
   w.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
+  if (j.contains("polarization")) {
+    const std::string pol = require_string(j, "polarization");
+    if (pol != "P" && pol != "S")
+      throw InputError("parameter 'polarization' = \"" + pol + "\" is not one of P, S");
+    w.polarization = pol == "S" ? Polarization::S : Polarization::P;
+  }
   return w;
 }
 
@@ -57,21 +63,43 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
   return pr;
 }
 
+namespace {
+
+// An S wave needs shear springs to travel and a shear dashpot to leave.
+void check_shear_wave(const Model& m, const WaveTestParams& w) {
+  if (law_stiffness(m.laws.at(0), m.mean_radius()).shear <= 0.0)
+    throw InputError("parameter 'polarization' = \"S\" needs shear stiffness, but the rock's "
+                     "ks_N_per_m is 0: a packing without shear springs carries no S wave (use \"P\")");
+  if (w.absorb_cs <= 0.0)
+    throw InputError("parameter 'absorb_cs_m_s' = 0 leaves out the top's shear dashpot, which "
+                     "'polarization' = \"S\" needs: set it to the packing's c_s (> 0)");
+}
+
+}  // namespace
+
 std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTestParams& w) {
+  const bool shear = w.polarization == Polarization::S;
+  if (shear) check_shear_wave(m, w);
   const Box b = bounding_box(m.particles);
   const double rho = m.meta.at("rho_continuum_kg_m3").get<double>();
+  const Ricker pulse{w.frequency, w.amplitude, w.shift_periods / w.frequency};
+  // The source row is a rigid platen (no rotation), moved along the wave's
+  // motion and held across it: a plane wave has no motion across it, and a
+  // free platen would radiate the other wave (docs/periodic_boundaries.md#s-waves).
   BoundaryCondition bottom;
   bottom.group = "bottom";
-  bottom.fixed = kDofX | kDofRot;
-  bottom.velocity_y = Ricker{w.frequency, w.amplitude, w.shift_periods / w.frequency};
+  bottom.fixed = (shear ? kDofY : kDofX) | kDofRot;
+  (shear ? bottom.velocity_x : bottom.velocity_y) = pulse;
   BoundaryCondition top;
   top.group = "top";
   top.absorbing = Absorbing{1, rho, w.absorb_cp, w.absorb_cs};
-  top.bf_depth = strip_bf_depth(m, "top", b.width());
+  // the top row spans one period of a periodic model (Eq. 5: l_bound)
+  top.bf_depth = strip_bf_depth(m, "top", m.periodic_x.on() ? m.periodic_x.width : b.width());
+  if (m.periodic_x.on()) return {bottom, top};
   BoundaryCondition left, right;
   left.group = "left";
   right.group = "right";
-  left.fixed = right.fixed = kDofX;
+  left.fixed = right.fixed = shear ? kDofY : kDofX;
   return {bottom, top, left, right};
 }
 
@@ -149,10 +177,12 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
     sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids},
                         {"probe_height_m", y_sum / static_cast<double>(probes.balls[k].size())}});
   }
-  t.names.push_back("input_vy");
+  const bool shear = w.polarization == Polarization::S;
+  t.names.push_back(shear ? "input_vx" : "input_vy");
   t.meta = {{"sections", sections}, {"frequency_Hz", w.frequency},
             {"amplitude_m_s", w.amplitude}, {"shift_s", input.shift},
             {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()}};
+  if (shear) t.meta["polarization"] = "S";  // P traces keep their bytes
   const long n_samples = (n_steps + w.record_every - 1) / w.record_every;
   t.data.assign(t.names.size(), std::vector<double>());
   for (auto& ch : t.data) ch.reserve(n_samples);

@@ -10,7 +10,8 @@
 //   radius mass inertia (f64), groups id (u32), then contacts i j (u32),
 //   shear_force (f64), bonded law (u8), then, only when one of the model's
 //   laws carries a bond (bpm/laws/contact.hpp), the kBondSlots bond arrays
-//   (f64 each). Integrator masses are not stored:
+//   (f64 each), then, only for an x-periodic model (metadata "periodic_x":
+//   x0_m, width_m), the contacts' x images (i8). Integrator masses are not stored:
 //   a loaded model has its physical inertia.
 // Trace: count_a = channels, count_b = samples; data f64 [channel][sample].
 // Every file is written to a temporary name and renamed, so a failed run

@@ -15,13 +15,18 @@ struct LatticeParams {
   double rho_ball;             // kg/m^3
   LinearBondedLaw::Params rock;  // the contact law of every pair (its keys, bpm/laws/)
   double strip_depth;          // m, see assign_strips
+  // x-periodic with period width (docs/periodic_boundaries.md#lattices):
+  // width must then be a whole number n >= 4 of diameters, and every row
+  // holds n disks
+  bool periodic_x = false;
   static LatticeParams from_json(const json& j);
 };
 
 Model build_lattice(const LatticeParams& p);
 
 // A ball belongs to a strip when the gap between its outer edge and that
-// edge of the specimen's bounding box is below `depth` (m).
+// edge of the specimen's bounding box is below `depth` (m). An x-periodic
+// model has no sides: its left and right strips are empty.
 void assign_strips(Model& m, double depth);
 
 // Long-wave speeds of a lattice under affine strain (docs/paper.md):

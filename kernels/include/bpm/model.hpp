@@ -16,6 +16,21 @@ struct PairRule {
   std::uint8_t law = 0;
 };
 
+// x-periodic lateral boundaries (docs/periodic_boundaries.md): the specimen
+// repeats with period `width` along x. Centres are kept in [x0, x0 + width),
+// wrapped back at each neighbour refresh; between refreshes a ball may stray
+// past the seam, and its contacts' images (Contacts::image) stay valid.
+// width 0: not periodic.
+struct PeriodicX {
+  double x0 = 0.0;     // m, left edge of the period
+  double width = 0.0;  // m, the period W
+  bool on() const { return width > 0.0; }
+  // x moved into [x0, x0 + width) by whole periods.
+  double wrap(double x) const;
+  // The image n (-1, 0 or 1 for wrapped centres) that makes dx + n W shortest.
+  std::int8_t nearest_image(double dx) const;
+};
+
 struct Model {
   Particles particles;
   Contacts contacts;
@@ -23,6 +38,7 @@ struct Model {
   std::vector<ContactLaw> laws;  // laws[0] is the rock
   std::vector<PairRule> pair_rules;
   json meta = json::object();    // how the model was built (kind, box, densities)
+  PeriodicX periodic_x;          // off unless the packing asked for it
 
   std::uint8_t law_for_pair(std::uint32_t i, std::uint32_t j) const;
   std::vector<std::uint32_t> members(const std::string& group) const;
@@ -33,6 +49,13 @@ struct Model {
 // Deletes the balls whose keep[i] is 0, and every contact that touched one;
 // the other contacts keep their history. Ball order is preserved.
 void remove_particles(Model& m, const std::vector<char>& keep);
+
+// The branch of contact k, from the centre of i to that of j (m), with the
+// contact's x image.
+struct Branch {
+  double dx, dy;
+};
+Branch contact_branch(const Model& m, std::size_t k);
 
 // Bounding box of the disks themselves (centre +- radius), m.
 struct Box {

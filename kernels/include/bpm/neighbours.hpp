@@ -13,7 +13,23 @@ namespace bpm {
 std::vector<std::pair<std::uint32_t, std::uint32_t>> find_pairs(const Particles& p,
                                                                  double skin);
 
-// Rebuild model.contacts from a fresh search, keeping history.
+// The same across an x-periodic model (centres in [x0, x0 + W)): each pair
+// with the x image of j that brings it nearest to i. `per` off: the pairs
+// above, all with image 0. Throws InputError when W holds fewer than three
+// neighbour cells (2 r_max + skin), where one pair could touch twice.
+struct PairImage {
+  std::uint32_t i, j;
+  std::int8_t image;
+};
+std::vector<PairImage> find_pairs(const Particles& p, double skin, const PeriodicX& per);
+
+// x-periodic models: moves every centre into [x0, x0 + W) and gives every
+// contact its nearest image again (docs/periodic_boundaries.md#wrapping).
+// Does nothing to other models.
+void wrap_into_period(Model& m);
+
+// Rebuild model.contacts from a fresh search, keeping history. Wraps an
+// x-periodic model first (wrap_into_period).
 void update_contacts(Model& m, double skin);
 
 // Re-order particles along a cell grid, row by row, so that neighbours are

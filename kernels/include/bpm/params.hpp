@@ -28,6 +28,8 @@ double require_open(const json& j, const std::string& key, double lo, double hi)
 long long require_integer(const json& j, const std::string& key, long long lo,
                           long long hi);
 std::string require_string(const json& j, const std::string& key);
+// An optional boolean: `fallback` when the key is absent.
+bool optional_bool(const json& j, const std::string& key, bool fallback);
 std::vector<double> require_number_list(const json& j, const std::string& key,
                                         double lo, double hi);
 // Refuses keys that are not in `known`, so a misspelt key is not ignored.

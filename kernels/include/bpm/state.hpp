@@ -53,6 +53,9 @@ struct Contacts {
   std::vector<double> shear_force;  // N, component on i along t = (-ny, nx)
   std::vector<std::uint8_t> bonded; // 1 while a contact bond is intact
   std::vector<std::uint8_t> law;    // index into the law table of the model
+  // x image of j seen from i in an x-periodic model: the contact's branch is
+  // x_j - x_i + image * period (docs/periodic_boundaries.md); 0 otherwise.
+  std::vector<std::int8_t> image;
   // Law-defined history (bpm/laws/contact.hpp), zero when a contact forms;
   // only the laws with kCarriesBond read it.
   std::array<std::vector<double>, kBondSlots> bond;
@@ -60,7 +63,7 @@ struct Contacts {
   std::size_t size() const { return i.size(); }
   void clear();
   void push(std::uint32_t a, std::uint32_t b, double fs, std::uint8_t bond_flag,
-            std::uint8_t law_id);
+            std::uint8_t law_id, std::int8_t x_image = 0);
   // Contact k of `from`, with all its history, between balls a and b.
   void push_from(const Contacts& from, std::size_t k, std::uint32_t a, std::uint32_t b);
   void push_from(const Contacts& from, std::size_t k) { push_from(from, k, from.i[k], from.j[k]); }

@@ -1,6 +1,8 @@
 // Wave tests: a Ricker velocity pulse injected at the bottom strip, an
-// absorbing top strip, laterally held sides, and probe balls recorded at
-// horizontal sections (Resende et al. 2010, Sect. 2.10-2.13).
+// absorbing top strip, laterally held sides (or none, across an x-periodic
+// model), and probe balls recorded at horizontal sections (Resende et al.
+// 2010, Sect. 2.10-2.13). The pulse is a P wave (vertical motion) or an S
+// wave (motion along x; docs/periodic_boundaries.md#s-waves).
 #pragma once
 #include <vector>
 
@@ -19,6 +21,9 @@ struct Ricker {
   double operator()(double t) const;
 };
 
+// Motion of the injected plane wave: along its travel (y) or across it (x).
+enum class Polarization { P, S };
+
 struct WaveTestParams {
   double frequency, amplitude, shift_periods;  // Hz, m/s, 1
   double dt, duration;                         // s
@@ -26,6 +31,7 @@ struct WaveTestParams {
   int probes_per_section;
   double absorb_cp, absorb_cs;                 // m/s, speeds for the top dashpots
   int record_every;                            // steps between samples
+  Polarization polarization = Polarization::P; // key "polarization": "P" or "S"
   static WaveTestParams from_json(const json& j);
 };
 
@@ -37,12 +43,17 @@ struct Probes {
 };
 Probes choose_probes(const Model& m, const std::vector<double>& heights, int per_section);
 
-// Bottom strip: prescribed Ricker vy, held in x and rotation. Top: absorbing.
-// Sides: held in x.
+// P: the bottom strip has a prescribed Ricker vy and is held in x and
+// rotation; the sides are held in x. S: the bottom strip has a prescribed
+// Ricker vx and is held in y and rotation; the sides are held in y. An
+// x-periodic model has no sides. Top: absorbing (c_p normal, c_s along x).
+// S is refused (InputError naming 'polarization') when the rock has no shear
+// stiffness, or the top no shear dashpot ('absorb_cs_m_s' = 0).
 std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTestParams& w);
 
 // Runs the test and returns traces: vy and vx of every probe ball, channels
-// "s<k>p<m>_vy" / "s<k>p<m>_vx", and the injected velocity "input_vy".
+// "s<k>p<m>_vy" / "s<k>p<m>_vx", and the injected velocity "input_vy" (P)
+// or "input_vx" (S; meta "polarization": "S").
 // Sample n is at t = (n*record_every + 1/2) dt: velocities live at half steps.
 // The model must start at rest: a probe moving faster than 1 % of the
 // amplitude before any wave can reach its section stops the run
