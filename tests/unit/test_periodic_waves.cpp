@@ -26,6 +26,8 @@
 // above 30 kHz: its correction to the acoustic speed is also of order
 // (qa)^2. The held-rotation speed sqrt((3kn + 9ks)/(2 pi rho)), 12 % and
 // 25 % faster, and a wrong formula would fail it.
+// Measured: P -0.001 % (peak and xcorr), the held strip -1.39 % / -1.54 %;
+// S -0.002 % / -0.006 % (kn = ks) and -0.004 % / -0.003 % (kn = 2.5 ks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
