@@ -5,7 +5,9 @@ Follows kernels/src/io.cpp exactly (layout in kernels/include/bpm/io.hpp), littl
                     u64 particles, u64 contacts, u64 payload_bytes, u64 FNV-1a 64 of the payload
   payload: u64 length + JSON metadata {groups, laws, pair_rules, model}, then the arrays
            x y theta vx vy omega radius mass inertia (f64 each), groups id (u32),
-           contacts i j (u32), shear_force (f64), bonded (u8), law (u8).
+           contacts i j (u32), shear_force (f64), bonded (u8), law (u8), and for an
+           x-periodic model (metadata "periodic_x") the contacts' x images (i8,
+           docs/periodic_boundaries.md).
 Every check the C++ loader makes is made here too, plus finite values, so that a file the
 executables would refuse is refused here with the same reason. A failure raises StateError
 with one line of text and an exit code (docs/vtk_export.md lists the codes).
@@ -151,6 +153,8 @@ def read_state(path):
     balls = {name: cursor.array(name, "<f8", n) for name in BALL_F64}
     balls.update({name: cursor.array(name, "<u4", n) for name in BALL_U32})
     contacts = {name: cursor.array(name, dtype, nc) for name, dtype in CONTACT_ARRAYS}
+    if "periodic_x" in meta:
+        contacts["image"] = cursor.array("image", "i1", nc)
     if cursor.pos != len(payload):
         raise StateError(EXIT_FORMAT, f"{path}: {len(payload) - cursor.pos} trailing bytes, "
                                       "allowed 0")
@@ -165,6 +169,8 @@ def write_state(path, meta, balls, contacts):
     parts += [np.asarray(balls[k], "<f8").tobytes() for k in BALL_F64]
     parts += [np.asarray(balls[k], "<u4").tobytes() for k in BALL_U32]
     parts += [np.asarray(contacts[k], dtype).tobytes() for k, dtype in CONTACT_ARRAYS]
+    if "periodic_x" in meta:
+        parts.append(np.asarray(contacts["image"], "i1").tobytes())
     payload = b"".join(parts)
     n, nc = len(balls["x"]), len(contacts["i"])
     header = HEADER.pack(MAGIC, VERSION, HEADER.size, n, nc, len(payload), fnv1a64(payload))
