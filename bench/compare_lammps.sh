@@ -155,18 +155,21 @@ run_lammps() {  # variant threads round
     if [[ $2 -gt 1 && $LMP_PARALLEL == mpi ]]; then cmd=("${MPIRUN[@]}" -np "$2" lmp); fi
     if [[ $LMP_PARALLEL == omp ]]; then cmd+=(-sf omp -pk omp "$2"); fi
     OMP_NUM_THREADS="$2" "${cmd[@]}" -in "$OUT/in.$1" -log "$log" -screen none
-    awk '/^Loop time of/ {printf "%.2f", $4 / ($9 * $12) * 1e9}' "$log"
+    # wall, then CPU ns (wall x LAMMPS's "% CPU use", the mean over its ranks)
+    awk '/^Loop time of/ {ns = $4 / ($9 * $12) * 1e9}
+         /% CPU use/ {printf "%.2f\t%.2f", ns, ns * $1 / 100}' "$log"
 }
 run_bpmwave() {  # threads round
     local json="$OUT/bpmwave-t$1-r$2.json"
     OMP_NUM_THREADS="$1" "$BENCH" --benchmark_filter="^BM_StepHexLattice/$1/" \
         --benchmark_min_time="$MIN_TIME" --benchmark_format=json >"$json" 2>/dev/null
+    # wall, then CPU ns (bench_step's CPU time is its main thread's only)
     python3 -c "import json, sys; b = json.load(open(sys.argv[1]))['benchmarks'][0]; \
-print(f\"{b['ns_per_particle_step']:.2f}\")" "$json"
+print(f\"{b['ns_per_particle_step']:.2f}\t{b['cpu_time'] * 1e3 / b['particles']:.2f}\")" "$json"
 }
 
 results="$OUT/results.tsv"
-printf 'round\tcode\tthreads\tns_per_particle_step\tload_1min\n' >"$results"
+printf 'round\tcode\tthreads\tns_per_particle_step\tcpu_ns\tload_1min\n' >"$results"
 for round in $(seq 1 "$ROUNDS"); do
     for threads in 1 2; do
         for code in lammps-bonds lammps-granular bpmwave; do
@@ -186,9 +189,10 @@ bonds=$(awk 'NR == 1 {printf "%.4f", 2 * $4 / $2}' "$OUT/lattice.txt")
 python3 - "$results" "$LMP_PARALLEL" "$contacts" "$bonds" <<'EOF'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
-by = {}
+by, cpu_by = {}, {}
 for r in rows:
     by.setdefault((r["code"], int(r["threads"])), []).append(float(r["ns_per_particle_step"]))
+    cpu_by.setdefault((r["code"], int(r["threads"])), []).append(float(r["cpu_ns"]))
 cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
 loads = [float(r["load_1min"]) for r in rows]
 print(f"\nCPU: {cpu}, {sum(1 for l in open('/proc/cpuinfo') if l.startswith('processor'))} cores; "
@@ -206,6 +210,16 @@ for threads in (1, 2):
         ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else f"{'':8}"
         print(f"{code:<16} {threads:>3}  {' '.join(f'{x:.1f}' for x in v):<24} "
               f"{med:7.1f} {min(v):7.1f} {ratio}")
+# One thread: the CPU time too, which a shared machine's load changes less
+# than the wall time (it still shares the caches and the memory bus).
+print("\n1 thread, CPU ns per particle-step; median, min; ratio bpmwave/LAMMPS")
+bpm = statistics.median(cpu_by[("bpmwave", 1)])
+for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
+    v = cpu_by[(code, 1)]
+    med = statistics.median(v)
+    ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else ""
+    print(f"{code:<16} {'1':>3}  {' '.join(f'{x:.1f}' for x in v):<24} {med:7.1f} {min(v):7.1f} {ratio}")
+print()
 for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
     one, two = (statistics.median(by[(code, t)]) for t in (1, 2))
     print(f"{code}: 2 threads {one / two:.2f}x faster than 1")

@@ -125,8 +125,8 @@ static void BM_Copy(benchmark::State& state) {
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * n * 16);
 }
-// 8 MiB arrays sit in L3 (the 35k lattice's step moves about 9 MB), 512 MiB
-// ones in DRAM (the 1.1M lattice's moves about 270 MB).
+// 8 MiB arrays sit in L3 (the 35k lattice's step moves about 10 MB), 512 MiB
+// ones in DRAM (the 1.1M lattice's moves about 330 MB).
 BENCHMARK(BM_Copy)
     ->ArgsProduct({{1, 2}, {8, 512}})
     ->ArgNames({"threads", "MiB"})
