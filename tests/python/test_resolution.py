@@ -15,10 +15,23 @@ from conftest import REPO, run_snakemake
 
 QUICK = REPO / "configs" / "quick.yaml"
 REAL_BIN = REPO / "build" / "bin"
-# organised packings within 1.5 % of analytic: the report's band for the lattices; the quick
-# study's narrow strips lose 0.4-0.8 % to the side walls' missing diagonals (docs/paper.md)
-# and its short path adds the top reflection's bias and the peak picking of a few samples
+# Organised packings against the analytic speed of the strip they are: the long-wave speed of
+# the lattice times held_strip_factor. What is left is the mean dispersion over the quick
+# frequencies (20-300 kHz, down to lambda/d ~ 12: up to -1.6 % at the top, about -0.5 % in the
+# mean), the top reflection's bias and the peak picking of a few samples; measured -0.4 to
+# -0.5 % for the three lattices. 1.5 % is the report's band for the lattices.
 ORGANISED_TOLERANCE = 0.015
+
+
+def held_strip_factor(kind, width, radius):
+    """A hexagonal strip of N disks a row whose side columns are held in x has lost one diagonal
+    spring per pair of rows at each wall: its long P wave runs at sqrt((2N - 1) / (2N)) of the
+    bulk speed (docs/periodic_boundaries.md#why; -1.1 % for the quick study's 22 disks). The
+    rectangular packing's chains are independent of their neighbours: no change."""
+    if kind != "hexagonal":
+        return 1.0
+    n = math.floor((width - 2 * radius) / (2 * radius) + 1e-9) + 1
+    return math.sqrt((2 * n - 1) / (2 * n))
 
 
 def test_threshold_crossing_interpolates_in_log_lambda():
@@ -151,12 +164,17 @@ def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path, write_yaml):
     expected = {"rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"} | ({"bpm"} if with_bpm else set())
     assert set(metrics) == expected
     report = []
+    specimen = {**paper["specimen"], **quick.get("specimen", {})}
     for case in sorted(expected - {"bpm"}):
         m = metrics[case]
-        report.append(f"{case}: c_p {m['c_p_mean']:.0f} vs analytic {m['c_p_reference']:.0f} "
-                      f"({100 * m['c_p_deviation']:+.2f} %), lambda/d "
+        kind = paper["packings"][case]["kind"]
+        strip = m["c_p_reference"] * held_strip_factor(kind, specimen["width_m"],
+                                                       specimen["radius_m"])
+        deviation = m["c_p_mean"] / strip - 1.0
+        report.append(f"{case}: c_p {m['c_p_mean']:.0f} vs the held strip's {strip:.0f} "
+                      f"({100 * deviation:+.2f} %; bulk {m['c_p_reference']:.0f}), lambda/d "
                       f"{m.get('lambda_over_d_5pct', float('nan')):.1f}")
-        assert abs(m["c_p_deviation"]) < ORGANISED_TOLERANCE, "\n".join(report)
+        assert abs(deviation) < ORGANISED_TOLERANCE, "\n".join(report)
         # the quick frequencies are chosen so that the 5 % loss is bracketed
         assert "lambda_over_d_5pct" in m, "\n".join(report)
     if with_bpm:
