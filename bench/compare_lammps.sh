@@ -201,14 +201,15 @@ print("LAMMPS threads: " + ("OPENMP package (-sf omp)" if sys.argv[2] == "omp" e
       "MPI ranks (Debian's LAMMPS has no OPENMP package)"))
 print(f"granular contacts per atom at the end: {sys.argv[3]} (2 x bonds / atoms = {sys.argv[4]})\n")
 print("ns per particle-step, per round; median, min; ratio bpmwave/LAMMPS of the medians")
-print(f"{'code':<16} {'thr':>3}  {'rounds':<24} {'median':>7} {'min':>7} {'bpm/this':>8}")
+width = 7 * len(rows) // 6 + 2  # room for every round's figure
+print(f"{'code':<16} {'thr':>3}  {'rounds':<{width}} {'median':>7} {'min':>7} {'bpm/this':>8}")
 for threads in (1, 2):
     bpm = statistics.median(by[("bpmwave", threads)])
     for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
         v = by[(code, threads)]
         med = statistics.median(v)
         ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else f"{'':8}"
-        print(f"{code:<16} {threads:>3}  {' '.join(f'{x:.1f}' for x in v):<24} "
+        print(f"{code:<16} {threads:>3}  {' '.join(f'{x:.1f}' for x in v):<{width}} "
               f"{med:7.1f} {min(v):7.1f} {ratio}")
 # One thread: the CPU time too, which a shared machine's load changes less
 # than the wall time (it still shares the caches and the memory bus).
@@ -218,9 +219,9 @@ for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
     v = cpu_by[(code, 1)]
     med = statistics.median(v)
     ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else ""
-    print(f"{code:<16} {'1':>3}  {' '.join(f'{x:.1f}' for x in v):<24} {med:7.1f} {min(v):7.1f} {ratio}")
+    print(f"{code:<16} {'1':>3}  {' '.join(f'{x:.1f}' for x in v):<{width}} {med:7.1f} {min(v):7.1f} {ratio}")
 print()
 for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
     one, two = (statistics.median(by[(code, t)]) for t in (1, 2))
-    print(f"{code}: 2 threads {one / two:.2f}x faster than 1")
+    print(f"{code}: speed-up of 2 threads over 1: {one / two:.2f}")
 EOF

@@ -2,7 +2,8 @@
 # Cost per particle-step of the hexagonal lattice against its size: about
 # 35k, 140k, 560k and 1.1M disks (the 90 x 600 mm lattice scaled 1, 2, 4, 4
 # times in width and 1, 2, 4, 8 in height), on 1 and 2 threads, beside a
-# STREAM-like copy in L3 (8 MiB arrays) and in DRAM (512 MiB arrays).
+# STREAM-like copy in L3 (8 MiB arrays) and in DRAM (512 MiB arrays); and,
+# on 1 thread, the lattice 60 mm high (3,417 disks), whose state fits in L2.
 #   bench/size_scan.sh [ROUNDS]      (default 3)
 # Environment: BUILD (default build), OUT (default $BUILD/bench-size),
 # MIN_TIME (s per benchmark, default 3). Not part of the tests.
@@ -39,7 +40,7 @@ for round in $(seq 1 "$ROUNDS"); do
     echo "round $round of $ROUNDS (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
     # OMP_NUM_THREADS=2: the team exists; each benchmark sets its own count
     OMP_NUM_THREADS=2 "$BUILD/bin/bench_step" \
-        --benchmark_filter='^BM_StepHexLatticeSize/|^BM_Copy/' \
+        --benchmark_filter='^BM_StepHexLatticeSize/|^BM_StepHexLatticeShort/|^BM_Copy/' \
         --benchmark_min_time="$MIN_TIME" --benchmark_format=json \
         >"$OUT/round-$round.json" 2>/dev/null
 done
@@ -47,7 +48,7 @@ done
 python3 - "$OUT" "$ROUNDS" "$BYTES_PER_STEP" <<'EOF'
 import json, re, statistics, sys
 out, rounds, bytes_per_step = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
-step, copy, particles = {}, {}, {}
+step, copy, particles, short, short_n = {}, {}, {}, [], 0
 for r in range(1, rounds + 1):
     for b in json.load(open(f"{out}/round-{r}.json"))["benchmarks"]:
         m = re.match(r"BM_StepHexLatticeSize/threads:(\d)/scale:(\d+)", b["name"])
@@ -55,6 +56,9 @@ for r in range(1, rounds + 1):
             key = (int(m[2]), int(m[1]))
             step.setdefault(key, []).append(b["ns_per_particle_step"])
             particles[key[0]] = int(b["particles"])
+        if b["name"].startswith("BM_StepHexLatticeShort/1/"):
+            short.append(b["ns_per_particle_step"])
+            short_n = int(b["particles"])
         m = re.match(r"BM_Copy/threads:(\d)/MiB:(\d+)", b["name"])
         if m:
             copy.setdefault((int(m[2]), int(m[1])), []).append(b["bytes_per_second"] * 1e-9)
@@ -69,6 +73,9 @@ for scale in sorted(particles):
         cells.append(f"{med:7.2f} ({min(v):5.2f}) {bytes_per_step / med:5.1f}")
     one, two = (statistics.median(step[(scale, t)]) for t in (1, 2))
     print(f"{scale:>5} {particles[scale]:>9} | {cells[0]} | {cells[1]} | {one / two:5.2f}")
+if short:
+    med = statistics.median(short)
+    print(f"{'60 mm':>5} {short_n:>9} | {med:7.2f} ({min(short):5.2f}) {bytes_per_step / med:5.1f} |")
 print("\nSTREAM copy, GB/s (16 B per element as STREAM counts; x1.5 with the write-allocate read)")
 for mib in sorted({k[0] for k in copy}):
     cells = []
