@@ -85,7 +85,7 @@ Atoms # bond
 
 Bond Coeffs
 
-1 $(python3 -c "print($KN / 2)") 0.00133
+1 $(/usr/bin/python3 -c "print($KN / 2)") 0.00133
 
 Bonds
 
@@ -104,7 +104,7 @@ run 0
 print "BOND_FORCE \${f}"
 EOF
 force=$(lmp -in "$OUT/in.two" -log none | awk '/^BOND_FORCE/ {print $2}')
-python3 -c "import sys; f = $force; sys.exit(abs(f / ($KN * 1e-8) - 1) > 1e-6)" ||
+/usr/bin/python3 -c "import sys; f = $force; sys.exit(abs(f / ($KN * 1e-8) - 1) > 1e-6)" ||
     { echo "compare_lammps: bond force $force N, not kn * 1e-8: K = kn/2 is wrong" >&2; exit 1; }
 echo "bond convention: K = kn/2 gives $force N for a 1e-8 m stretch (kn * 1e-8 = 620 N)"
 
@@ -164,7 +164,7 @@ run_bpmwave() {  # threads round
     OMP_NUM_THREADS="$1" "$BENCH" --benchmark_filter="^BM_StepHexLattice/$1/" \
         --benchmark_min_time="$MIN_TIME" --benchmark_format=json >"$json" 2>/dev/null
     # wall, then CPU ns (bench_step's CPU time is its main thread's only)
-    python3 -c "import json, sys; b = json.load(open(sys.argv[1]))['benchmarks'][0]; \
+    /usr/bin/python3 -c "import json, sys; b = json.load(open(sys.argv[1]))['benchmarks'][0]; \
 print(f\"{b['ns_per_particle_step']:.2f}\t{b['cpu_time'] * 1e3 / b['particles']:.2f}\")" "$json"
 }
 
@@ -186,7 +186,7 @@ done
 contacts=$(awk '/^Step/ {getline; getline; print $3}' "$OUT/granular-t1-r1.log")
 bonds=$(awk 'NR == 1 {printf "%.4f", 2 * $4 / $2}' "$OUT/lattice.txt")
 
-python3 - "$results" "$LMP_PARALLEL" "$contacts" "$bonds" <<'EOF'
+/usr/bin/python3 - "$results" "$LMP_PARALLEL" "$contacts" "$bonds" <<'EOF'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
 by, cpu_by = {}, {}

@@ -45,7 +45,7 @@ for round in $(seq 1 "$ROUNDS"); do
         >"$OUT/round-$round.json" 2>/dev/null
 done
 
-python3 - "$OUT" "$ROUNDS" "$BYTES_PER_STEP" <<'EOF'
+/usr/bin/python3 - "$OUT" "$ROUNDS" "$BYTES_PER_STEP" <<'EOF'
 import json, re, statistics, sys
 out, rounds, bytes_per_step = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 step, copy, particles, short, short_n = {}, {}, {}, [], 0
