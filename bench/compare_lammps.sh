@@ -85,7 +85,7 @@ Atoms # bond
 
 Bond Coeffs
 
-1 $(python3 -c "print($KN / 2)") 0.00133
+1 $(/usr/bin/python3 -c "print($KN / 2)") 0.00133
 
 Bonds
 
@@ -104,7 +104,7 @@ run 0
 print "BOND_FORCE \${f}"
 EOF
 force=$(lmp -in "$OUT/in.two" -log none | awk '/^BOND_FORCE/ {print $2}')
-python3 -c "import sys; f = $force; sys.exit(abs(f / ($KN * 1e-8) - 1) > 1e-6)" ||
+/usr/bin/python3 -c "import sys; f = $force; sys.exit(abs(f / ($KN * 1e-8) - 1) > 1e-6)" ||
     { echo "compare_lammps: bond force $force N, not kn * 1e-8: K = kn/2 is wrong" >&2; exit 1; }
 echo "bond convention: K = kn/2 gives $force N for a 1e-8 m stretch (kn * 1e-8 = 620 N)"
 
@@ -164,7 +164,7 @@ run_bpmwave() {  # threads round
     OMP_NUM_THREADS="$1" "$BENCH" --benchmark_filter="^BM_StepHexLattice/$1/" \
         --benchmark_min_time="$MIN_TIME" --benchmark_format=json >"$json" 2>/dev/null
     # wall, then CPU ns (bench_step's CPU time is its main thread's only)
-    python3 -c "import json, sys; b = json.load(open(sys.argv[1]))['benchmarks'][0]; \
+    /usr/bin/python3 -c "import json, sys; b = json.load(open(sys.argv[1]))['benchmarks'][0]; \
 print(f\"{b['ns_per_particle_step']:.2f}\t{b['cpu_time'] * 1e3 / b['particles']:.2f}\")" "$json"
 }
 
@@ -186,7 +186,7 @@ done
 contacts=$(awk '/^Step/ {getline; getline; print $3}' "$OUT/granular-t1-r1.log")
 bonds=$(awk 'NR == 1 {printf "%.4f", 2 * $4 / $2}' "$OUT/lattice.txt")
 
-python3 - "$results" "$LMP_PARALLEL" "$contacts" "$bonds" <<'EOF'
+/usr/bin/python3 - "$results" "$LMP_PARALLEL" "$contacts" "$bonds" <<'EOF'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
 by, cpu_by = {}, {}
@@ -201,14 +201,15 @@ print("LAMMPS threads: " + ("OPENMP package (-sf omp)" if sys.argv[2] == "omp" e
       "MPI ranks (Debian's LAMMPS has no OPENMP package)"))
 print(f"granular contacts per atom at the end: {sys.argv[3]} (2 x bonds / atoms = {sys.argv[4]})\n")
 print("ns per particle-step, per round; median, min; ratio bpmwave/LAMMPS of the medians")
-print(f"{'code':<16} {'thr':>3}  {'rounds':<24} {'median':>7} {'min':>7} {'bpm/this':>8}")
+width = 7 * len(rows) // 6 + 2  # room for every round's figure
+print(f"{'code':<16} {'thr':>3}  {'rounds':<{width}} {'median':>7} {'min':>7} {'bpm/this':>8}")
 for threads in (1, 2):
     bpm = statistics.median(by[("bpmwave", threads)])
     for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
         v = by[(code, threads)]
         med = statistics.median(v)
         ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else f"{'':8}"
-        print(f"{code:<16} {threads:>3}  {' '.join(f'{x:.1f}' for x in v):<24} "
+        print(f"{code:<16} {threads:>3}  {' '.join(f'{x:.1f}' for x in v):<{width}} "
               f"{med:7.1f} {min(v):7.1f} {ratio}")
 # One thread: the CPU time too, which a shared machine's load changes less
 # than the wall time (it still shares the caches and the memory bus).
@@ -218,9 +219,9 @@ for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
     v = cpu_by[(code, 1)]
     med = statistics.median(v)
     ratio = f"{bpm / med:8.3f}" if code != "bpmwave" else ""
-    print(f"{code:<16} {'1':>3}  {' '.join(f'{x:.1f}' for x in v):<24} {med:7.1f} {min(v):7.1f} {ratio}")
+    print(f"{code:<16} {'1':>3}  {' '.join(f'{x:.1f}' for x in v):<{width}} {med:7.1f} {min(v):7.1f} {ratio}")
 print()
 for code in ("lammps-bonds", "lammps-granular", "bpmwave"):
     one, two = (statistics.median(by[(code, t)]) for t in (1, 2))
-    print(f"{code}: 2 threads {one / two:.2f}x faster than 1")
+    print(f"{code}: speed-up of 2 threads over 1: {one / two:.2f}")
 EOF
