@@ -12,6 +12,7 @@
 #include "bpm/genesis.hpp"
 #include "bpm/lattice.hpp"
 #include "bpm/model.hpp"
+#include "bpm/wave.hpp"
 
 namespace bpm::test {
 
@@ -96,6 +97,21 @@ inline double centred_kinetic_energy(const Particles& p, const std::vector<doubl
     e += 0.5 * (vx * vx + vy * vy) / p.inv_mass[i] + 0.5 * w * w / p.inv_inertia[i];
   }
   return e;
+}
+
+// m, the distance between the mean heights of two sections' probe balls,
+// computed from the model itself (not from the record of the run it checks):
+// a wave travels between the probes, which sit up to a radius off the
+// nominal section heights.
+inline double probe_distance(const Model& m, const Probes& probes, std::size_t lower,
+                             std::size_t upper) {
+  const double y0 = bounding_box(m.particles).ymin;
+  auto mean_height = [&](std::size_t s) {
+    double h = 0.0;
+    for (auto i : probes.balls[s]) h += m.particles.y[i] - y0;
+    return h / static_cast<double>(probes.balls[s].size());
+  };
+  return mean_height(upper) - mean_height(lower);
 }
 
 }  // namespace bpm::test

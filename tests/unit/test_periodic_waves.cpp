@@ -71,13 +71,7 @@ Measured run(double kn, double ks, bool periodic, Polarization pol, double c) {
   // passed the upper section (at 3 % below c, the held strip's speed)
   w.duration = (2.0 * kShiftPeriods + 0.1) / kFrequency + w.sections[kUpper] / (0.97 * c);
   const Probes probes = choose_probes(m, w.sections, w.probes_per_section);
-  const double y0 = bounding_box(m.particles).ymin;
-  auto mean_height = [&](std::size_t s) {
-    double h = 0.0;
-    for (auto i : probes.balls[s]) h += m.particles.y[i] - y0;
-    return h / static_cast<double>(probes.balls[s].size());
-  };
-  const double distance = mean_height(kUpper) - mean_height(kLower);
+  const double distance = test::probe_distance(m, probes, kLower, kUpper);
   const Traces t = run_wave_test(m, w, false);
   const char* component = pol == Polarization::P ? "vy" : "vx";
   const auto lower = section_average(t, kLower, component);

@@ -93,13 +93,7 @@ TEST_P(WaveSpeed, At10kHzWithin1PercentOfLongWaveSpeed) {
 
   // Heights of the probe balls run_wave_test will record (same selection).
   const Probes probes = choose_probes(m, w.sections, w.probes_per_section);
-  const double y0 = bounding_box(m.particles).ymin;
-  auto mean_height = [&](std::size_t s) {
-    double h = 0.0;
-    for (auto i : probes.balls[s]) h += m.particles.y[i] - y0;
-    return h / static_cast<double>(probes.balls[s].size());
-  };
-  const double distance = mean_height(kUpper) - mean_height(kLower);
+  const double distance = test::probe_distance(m, probes, kLower, kUpper);
   // disks in the bottom row, a wide one
   int n_wide = 0;
   {
