@@ -15,13 +15,20 @@
 #pragma once
 #include <string>
 
+#include "bpm/fire.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
 
+// How the static stages dissipate: PFC local damping, or FIRE (fire.hpp),
+// which steps undamped and steers the velocities (docs/static_solver.md).
+enum class StaticSolver { kLocalDamping, kFire };
+
 struct RelaxSettings {
   double ratio = 1e-4;      // 1, equilibrium when the mean force ratio is below it
-  double damping = 0.7;     // PFC local damping alpha
+  StaticSolver solver = StaticSolver::kLocalDamping;
+  double damping = 0.7;     // PFC local damping alpha (local damping only)
+  FireSettings fire;        // FIRE only
   long max_steps = 200000;  // a run that does not converge stops here (converged = false)
   long min_steps = 0;       // steps taken before the first check
   long check_every = 200;   // steps between checks of the ratio
@@ -39,6 +46,10 @@ struct RelaxResult {
   double ratio = 0.0;
   bool converged = false;
 };
+
+// The optional key "static_solver": "fire" or "local_damping"; `fallback`
+// when it is absent.
+StaticSolver static_solver_from_json(const json& j, StaticSolver fallback);
 
 // Static settings for a Stepper: dt = 1, damping, no dt refusal.
 StepSettings static_step_settings(double damping = 0.7);

@@ -11,6 +11,7 @@
 // band stays in cache between them; this gives the same result as doing
 // them one after the other (see stepper.cpp).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -34,6 +35,13 @@ struct StepSettings {
   double max_kinetic_energy = kInf; // J, a run above it is stopped as runaway
   int check_every = 500;            // steps between NaN / energy checks
   bool refuse_unstable_dt = true;   // dynamic runs: refuse dt > dt_crit
+};
+
+// FIRE's steering of the velocities (fire.hpp): before its kick, each free
+// ball's velocity becomes keep v + push F_last (F_last its resultant of the
+// step before; rotations omega r mixed with M / r).
+struct Steering {
+  double keep = 1.0, push = 0.0;  // 1, (m/s)/N
 };
 
 // Thrown when a run must stop: unstable dt, NaN, runaway energy.
@@ -65,6 +73,15 @@ class Stepper {
   void measure_forces(bool on) { measure_ = on; }
   void set_damping(double alpha) { s_.local_damping = alpha; }
   void set_dt(double dt) { s_.dt = dt; }
+  // Steered steps (static FIRE runs only): the mix of the next step, and
+  // what FIRE decides by, summed over the free degrees of freedom in the
+  // last step: the power F.v at the time of the forces (W), |v|^2 and |F|^2,
+  // rotations with the radius as lever. Dynamic runs never steer.
+  void steer(Steering mix);
+  void stop_steering() { steered_ = false; }
+  double steer_power() const;
+  double steer_speed_squared() const;
+  double steer_force_squared() const;
   Model& model() { return m_; }
   const BoundarySet& boundaries() const { return b_; }
   // Re-derives the layout after the contact list was changed from outside.
@@ -73,7 +90,11 @@ class Stepper {
  private:
   void update_neighbours();
   void compute_forces_and_advance();
-  void advance_boundary_balls(std::size_t begin, std::size_t end);
+  // returns the steering sums of those balls' free dofs (zeros unless steered)
+  std::array<double, 3> advance_boundary_balls(std::size_t begin, std::size_t end);
+  void steer_boundary_ball(std::size_t k, double fx, double fy, double mz, double& vx, double& vy,
+                           double& w);
+  void add_steer_sums(const BoundaryBall& b, std::array<double, 3>& sums) const;
   void check_health();
   void layout();  // chunks, seams and rings after a contact update
 
@@ -101,6 +122,10 @@ class Stepper {
   std::vector<std::size_t> band_boundary_begin_;
   std::vector<double> chunk_contact_force_;
   std::vector<std::uint32_t> chunk_contact_count_;
+  bool steered_ = false;
+  Steering steer_;
+  std::vector<double> chunk_steer_;  // power, v2, f2 per chunk of the last steered step
+  std::vector<double> steer_last_;   // fx, fy, m per boundary ball: its resultant of the step before
 };
 
 }  // namespace bpm

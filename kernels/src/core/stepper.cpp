@@ -34,6 +34,7 @@
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"
 #include "octet_group.hpp"
+#include "advance_band.hpp"
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -129,40 +130,6 @@ static double band_forces(const detail::ContactKernel& kernel, const detail::Bal
   return force_sum;
 }
 
-// Central differences for balls [b, e) with their accumulated forces, which
-// are stored as the balls' resultants and cleared for the next step.
-// Boundary balls keep their state (advance_boundary_balls moves
-// them). Written with selects instead of branches, and with the damping
-// decided outside the loop, so that it compiles to plain vector code.
-template <bool kDamped>
-static void advance_band(Particles& p, std::uint32_t b, std::uint32_t e, detail::Accumulators acc,
-                         const std::uint8_t* boundary, double alpha, double dt) {
-  double *x = p.x.data() + b, *y = p.y.data() + b, *theta = p.theta.data() + b;
-  double *vx = p.vx.data() + b, *vy = p.vy.data() + b, *omega = p.omega.data() + b;
-  double *fx_out = p.fx.data() + b, *fy_out = p.fy.data() + b, *m_out = p.moment.data() + b;
-  double *fx_in = acc.fx + b, *fy_in = acc.fy + b, *m_in = acc.m + b;
-  const double *inv_m = p.inv_mass.data() + b, *inv_i = p.inv_inertia.data() + b;
-  const std::uint8_t* held = boundary + b;
-  const long n = e - b;
-#pragma omp simd
-  for (long q = 0; q < n; ++q) {
-    double fx = fx_in[q], fy = fy_in[q], mz = m_in[q];
-    fx_in[q] = 0.0; fy_in[q] = 0.0; m_in[q] = 0.0;
-    fx_out[q] = fx; fy_out[q] = fy; m_out[q] = mz;
-    if constexpr (kDamped) {  // PFC local damping: opposes the motion, scales with |F|
-      fx -= alpha * std::abs(fx) * std::copysign(1.0, vx[q]);
-      fy -= alpha * std::abs(fy) * std::copysign(1.0, vy[q]);
-      mz -= alpha * std::abs(mz) * std::copysign(1.0, omega[q]);
-    }
-    // a held ball takes zero steps here: dt_q = 0
-    const double dt_q = held[q] ? 0.0 : dt;
-    const double ux = vx[q] + fx * inv_m[q] * dt_q, uy = vy[q] + fy * inv_m[q] * dt_q;
-    const double w = omega[q] + mz * inv_i[q] * dt_q;
-    vx[q] = ux; vy[q] = uy; omega[q] = w;
-    x[q] += ux * dt_q; y[q] += uy * dt_q; theta[q] += w * dt_q;
-  }
-}
-
 void Stepper::compute_forces_and_advance() {
   auto& p = m_.particles;
   auto& c = m_.contacts;
@@ -180,7 +147,9 @@ void Stepper::compute_forces_and_advance() {
   // the lane paths' law: law 0 when its flag allows them (stepper_setup.cpp)
   const auto* linear_law = std::get_if<detail::LaneLaw>(&m_.laws[0]);
   const double dt = s_.dt, alpha = s_.local_damping;
-  const bool measure = measure_;
+  const bool measure = measure_, steered = steered_;
+  const Steering steer = steer_;
+  if (steered) chunk_steer_.assign(3 * (L.chunk_begin.size() - 1), 0.0);
   const std::uint8_t* boundary = b_.is_boundary.data();
   const std::uint32_t* ci = c.i.data();
   const auto n_seams = static_cast<long>(L.seams.size());
@@ -229,11 +198,22 @@ void Stepper::compute_forces_and_advance() {
                                    L.groups.data() + L.band_first_group[band], k0, nk, acc,
                                    measure);
         force_count += nk;
-        if (alpha > 0.0)
-          advance_band<true>(p, b, e, acc, boundary, alpha, dt);
+        detail::SteerSums sums;
+        if (steered)
+          sums = alpha > 0.0 ? detail::advance_band<true, true>(p, b, e, acc, boundary, alpha, dt, steer)
+                             : detail::advance_band<false, true>(p, b, e, acc, boundary, alpha, dt, steer);
+        else if (alpha > 0.0)
+          detail::advance_band<true, false>(p, b, e, acc, boundary, alpha, dt, steer);
         else
-          advance_band<false>(p, b, e, acc, boundary, alpha, dt);
-        advance_boundary_balls(band_boundary_begin_[band], band_boundary_begin_[band + 1]);
+          detail::advance_band<false, false>(p, b, e, acc, boundary, alpha, dt, steer);
+        const auto edge =
+            advance_boundary_balls(band_boundary_begin_[band], band_boundary_begin_[band + 1]);
+        if (steered) {  // in band order: the chunk's sums do not depend on the threads
+          double* cs = chunk_steer_.data() + 3 * ch;
+          cs[0] += sums.power + edge[0];
+          cs[1] += sums.v2 + edge[1];
+          cs[2] += sums.f2 + edge[2];
+        }
       }
       chunk_contact_force_[ch] = force_sum;
       chunk_contact_count_[ch] = force_count;
@@ -252,10 +232,11 @@ static double advance_damped(double v, double force, double inv_m, double c, dou
 // fixed velocities, then central differences. Each reads only its own ball,
 // whose forces are complete once its band is computed, so the sweep calls
 // it band by band while the band is in cache.
-void Stepper::advance_boundary_balls(std::size_t begin, std::size_t end) {
+std::array<double, 3> Stepper::advance_boundary_balls(std::size_t begin, std::size_t end) {
   auto& p = m_.particles;
   const double dt = s_.dt, alpha = s_.local_damping;
   const double t_force = time_, t_velocity = time_ + 0.5 * dt;
+  std::array<double, 3> sums{0.0, 0.0, 0.0};  // steering: power, v2, f2
   for (std::size_t k = begin; k < end; ++k) {
     const BoundaryBall& b = b_.balls[k];
     const auto q = b.index;
@@ -265,14 +246,16 @@ void Stepper::advance_boundary_balls(std::size_t begin, std::size_t end) {
     if (b.dynamic_y >= 0) fy += b.dynamic_scale * b_.dynamic_stresses[b.dynamic_y](t_force);
     p.fx[q] = fx;
     p.fy[q] = fy;
+    double vx = p.vx[q], vy = p.vy[q], w = p.omega[q];
+    if (steered_) steer_boundary_ball(k, fx, fy, mz, vx, vy, w);
     if (alpha > 0.0) {
-      fx -= alpha * std::abs(fx) * std::copysign(1.0, p.vx[q]);
-      fy -= alpha * std::abs(fy) * std::copysign(1.0, p.vy[q]);
-      mz -= alpha * std::abs(mz) * std::copysign(1.0, p.omega[q]);
+      fx -= alpha * std::abs(fx) * std::copysign(1.0, vx);
+      fy -= alpha * std::abs(fy) * std::copysign(1.0, vy);
+      mz -= alpha * std::abs(mz) * std::copysign(1.0, w);
     }
-    double vx = advance_damped(p.vx[q], fx, p.inv_mass[q], b.damp_x, dt);
-    double vy = advance_damped(p.vy[q], fy, p.inv_mass[q], b.damp_y, dt);
-    double w = p.omega[q] + mz * p.inv_inertia[q] * dt;
+    vx = advance_damped(vx, fx, p.inv_mass[q], b.damp_x, dt);
+    vy = advance_damped(vy, fy, p.inv_mass[q], b.damp_y, dt);
+    w = w + mz * p.inv_inertia[q] * dt;
     if (b.prescribed & kDofX) vx = b_.histories[b.history_x](t_velocity);
     if (b.prescribed & kDofY) vy = b_.histories[b.history_y](t_velocity);
     if (b.fixed & kDofX) vx = 0.0;
@@ -284,7 +267,9 @@ void Stepper::advance_boundary_balls(std::size_t begin, std::size_t end) {
     p.x[q] += vx * dt;
     p.y[q] += vy * dt;
     p.theta[q] += w * dt;
+    if (steered_) add_steer_sums(b, sums);
   }
+  return sums;
 }
 
 }  // namespace bpm

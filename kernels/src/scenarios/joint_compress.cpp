@@ -15,7 +15,7 @@ namespace bpm {
 JointCompressParams JointCompressParams::from_json(const json& j) {
   reject_unknown_keys(j, {"stress_min_Pa", "stress_max_Pa", "n_increments", "required_Pa",
                           "equilibrium_ratio", "required_equilibrium_ratio",
-                          "max_steps_per_increment", "damping", "gauge_half_length_m",
+                          "max_steps_per_increment", "static_solver", "damping", "gauge_half_length_m",
                           "gauge_band_half_width_m", "probe_stress_Pa",
                           "probe_equilibrium_ratio", "probe_depth_m"},
                       "joint compression");
@@ -39,6 +39,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
                          : p.relax.ratio;
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
+  p.relax.solver = static_solver_from_json(j, p.relax.solver);
   p.gauge_half_length = require_positive(j, "gauge_half_length_m", 1.0);
   p.gauge_band = require_positive(j, "gauge_band_half_width_m", p.gauge_half_length);
   // the probe must stay on the unloading side of the smallest required stress

@@ -1,6 +1,7 @@
 #include "bpm/relax.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "bpm/progress.hpp"
 
@@ -34,6 +35,14 @@ double ratio_of(const Stepper& s, const RelaxSettings& r) {
 }
 }  // namespace
 
+StaticSolver static_solver_from_json(const json& j, StaticSolver fallback) {
+  if (!j.contains("static_solver")) return fallback;
+  const std::string name = require_string(j, "static_solver");
+  if (name == "fire") return StaticSolver::kFire;
+  if (name == "local_damping") return StaticSolver::kLocalDamping;
+  throw InputError("parameter 'static_solver' = \"" + name + "\" is not one of fire, local_damping");
+}
+
 StepSettings static_step_settings(double damping) {
   StepSettings s{.dt = 1.0};
   s.local_damping = damping;
@@ -44,12 +53,17 @@ StepSettings static_step_settings(double damping) {
 
 RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) {
   RelaxResult out;
-  s.set_damping(r.damping);
+  const double dt = s.dt();  // the step the masses are scaled for
+  const bool fire = r.solver == StaticSolver::kFire;
+  s.set_damping(fire ? r.fire.local_damping : r.damping);
   s.measure_forces(true);
-  scale_for_static(s.model(), s.dt());
+  scale_for_static(s.model(), dt);
+  std::optional<Fire> steer;
+  if (fire) steer.emplace(s, r.fire);
   Progress progress(label, r.max_steps);
   while (out.steps < r.max_steps) {
     s.step();
+    if (steer) steer->after_step();
     ++out.steps;
     progress.update(out.steps, static_cast<double>(out.steps));
     if (out.steps < r.min_steps || out.steps % r.check_every != 0) continue;
@@ -58,9 +72,10 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
       out.converged = true;
       break;
     }
-    scale_for_static(s.model(), s.dt());  // new contacts add stiffness
+    scale_for_static(s.model(), dt);  // new contacts add stiffness
   }
   if (!out.converged) out.ratio = ratio_of(s, r);
+  s.set_dt(dt);
   return out;
 }
 

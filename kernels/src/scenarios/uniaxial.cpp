@@ -9,7 +9,7 @@ namespace bpm {
 
 UniaxialParams UniaxialParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stresses_Pa", "equilibrium_ratio", "damping",
-                          "max_steps_per_increment"},
+                          "max_steps_per_increment", "static_solver"},
                       "compress (uniaxial)");
   UniaxialParams p;
   p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
@@ -19,6 +19,7 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
                        " = " + std::to_string(p.stresses[k]) + " Pa is not above the one before");
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
+  p.relax.solver = static_solver_from_json(j, p.relax.solver);
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   return p;
 }
