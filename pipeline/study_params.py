@@ -72,6 +72,8 @@ def packing_params(config, case):
             "strip_depth_m": spec["strip_depth_m"],
         }
         params.update({k: pack[k] for k in bpm_genesis_keys(pack)})
+        if "static_solver" in pack:  # optional: the kernel's default otherwise (fire)
+            params["static_solver"] = pack["static_solver"]
         return params
     return {
         "kind": pack["kind"],

@@ -8,7 +8,8 @@ def uniaxial_params(config):
     u = config["uniaxial"]
     return {"mode": "uniaxial", "stresses_Pa": list(u["stresses_Pa"]),
             "equilibrium_ratio": u["equilibrium_ratio"], "damping": u["damping"],
-            "max_steps_per_increment": u["max_steps_per_increment"]}
+            "max_steps_per_increment": u["max_steps_per_increment"],
+            "static_solver": u["static_solver"]}
 
 
 def rock_outputs():

@@ -193,6 +193,12 @@ properties:
             exclusiveMinimum: 0
             maximum: 0.1
             default: 1.0e-7
+          static_solver:
+            description: "kind bpm, the release (genesis step 5): the static solver (docs/static_solver.md): fire (FIRE with local
+              damping 0.3 under it) or local_damping (PFC local damping with the damping key)."
+            type: string
+            enum: [fire, local_damping]
+            default: fire
           seed:
             description: "kind bpm: seed of the random placement."
             unit: "1"
@@ -319,6 +325,12 @@ properties:
         minimum: 0
         maximum: 0.99
         default: 0.7
+      static_solver:
+        description: "Every increment: the static solver (docs/static_solver.md): fire (FIRE with local
+          damping 0.3 under it) or local_damping (PFC local damping with the damping key)."
+        type: string
+        enum: [fire, local_damping]
+        default: fire
       max_steps_per_increment:
         description: Relaxation steps after which an increment stops unconverged.
         unit: "1"
@@ -611,6 +623,7 @@ properties:
           probe_stress_Pa: 200000.0
           probe_equilibrium_ratio: 1.0e-05
           probe_depth_m: 0.0
+          static_solver: fire
         additionalProperties: false
         properties:
           stress_min_Pa:
@@ -663,6 +676,12 @@ properties:
             minimum: 0.0
             maximum: 0.99
             default: 0.7
+          static_solver:
+            description: "Every increment and the incremental probes: the static solver (docs/static_solver.md): fire (FIRE with local
+              damping 0.3 under it) or local_damping (PFC local damping with the damping key)."
+            type: string
+            enum: [fire, local_damping]
+            default: fire
           gauge_half_length_m:
             description: >
               Half length g of the closure gauge: two thin bands of balls at +-g from the

@@ -117,6 +117,8 @@ std::vector<Case> cases() {
                {"unknown parameter 'stress_Pa'"}),
       compress("CompressOutOfRange", text(with(uniaxial(), "damping", 1.5)),
                {"'damping' = 1.5", "[0, 0.99]"}),
+      compress("CompressUnknownStaticSolver", text(with(uniaxial(), "static_solver", "cg")),
+               {"'static_solver' = \"cg\"", "fire, local_damping"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
       compress("CompressNumberOverflow",

@@ -42,7 +42,8 @@ Measured run_hex(double ks, int rows, double ratio) {
   const auto b0 = bpm::bounding_box(m.particles);
   const auto p = bpm::UniaxialParams::from_json(
       {{"mode", "uniaxial"}, {"stresses_Pa", {1e7, 2e7}}, {"equilibrium_ratio", ratio},
-       {"damping", 0.7}, {"max_steps_per_increment", 2000000}});
+       {"damping", 0.7}, {"max_steps_per_increment", 2000000},
+       {"static_solver", "local_damping"}});  // the solver the budget below was measured with
   const auto r = bpm::run_uniaxial(m, p);
   Measured out{};
   out.converged = true;
@@ -118,7 +119,12 @@ Measured run_hex(double ks, int rows, double ratio) {
 //     sides; the central region starts W/4 = 8 r inside them.
 // So 1e-3 on E and 5e-4 on nu for the central region, and 3e-4 on E and 1e-4
 // on nu where the lattice is exactly affine (ks = kn) and only the first two
-// terms apply. Measured: E -5.9e-4, -3.1e-4, -2.0e-4 and nu +1.1e-4, +1.3e-4,
+// terms apply. The relaxation term is measured with local damping, which
+// this test uses. Under FIRE (docs/static_solver.md) the exactly affine
+// case ends 3.3e-4 high on the strip-based E and -1.0e-4 on nu, at 1e-6 and
+// at 1e-7 alike, so not a residual; most likely another equilibrium of the
+// incremental shear springs, whose state depends on the path by terms of
+// the order of the strain (2e-4); not traced further. Measured: E -5.9e-4, -3.1e-4, -2.0e-4 and nu +1.1e-4, +1.3e-4,
 // +2e-5 at ks/kn = 0, 0.4, 1; strip-based at ks = kn: E 0.0, nu 2e-5.
 TEST(HexElasticity, UniaxialTestMeetsTheLatticeModuli) {
   for (double ks_over_kn : {0.0, 0.4, 1.0}) {

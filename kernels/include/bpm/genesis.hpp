@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "bpm/model.hpp"
+#include "bpm/relax.hpp"
 
 namespace bpm {
 
@@ -53,6 +54,7 @@ struct GenesisParams {
   int floater_contacts = 3;      // a ball with fewer ball-ball contacts floats
   double strip_depth;            // m, minimum depth of the boundary strips
   double equilibrium_ratio;      // 1, mean unbalanced / mean contact force
+  StaticSolver static_solver = RelaxSettings{}.solver;  // of the release (docs/static_solver.md)
   std::uint64_t seed;
   static GenesisParams from_json(const json& j);  // kind "bpm"
   std::size_t particle_count() const;

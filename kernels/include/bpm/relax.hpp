@@ -1,5 +1,6 @@
 // Dynamic relaxation to static equilibrium (Resende et al. 2010, Sect. 2.8;
-// PFC2D): local damping plus density scaling with the timestep set to 1.
+// PFC2D): density scaling with the timestep set to 1, and FIRE (fire.hpp)
+// or PFC local damping to take the energy out (docs/static_solver.md).
 //
 // Density scaling gives every ball the mass m_i = dt^2 sum_c (kn + ks) (and
 // the matching inertia), which makes dt = 1 its critical timestep. Contacts
@@ -26,7 +27,7 @@ enum class StaticSolver { kLocalDamping, kFire };
 
 struct RelaxSettings {
   double ratio = 1e-4;      // 1, equilibrium when the mean force ratio is below it
-  StaticSolver solver = StaticSolver::kLocalDamping;
+  StaticSolver solver = StaticSolver::kFire;
   double damping = 0.7;     // PFC local damping alpha (local damping only)
   FireSettings fire;        // FIRE only
   long max_steps = 200000;  // a run that does not converge stops here (converged = false)

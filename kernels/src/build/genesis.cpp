@@ -153,6 +153,7 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
     Stepper s(m, static_step_settings(kAlpha), BoundarySet{});
     RelaxSettings rs;
     rs.ratio = p.equilibrium_ratio;
+    rs.solver = p.static_solver;
     rs.max_steps = kMaxCycles;
     const auto r = relax(s, rs, "genesis: release");
     log.steps.push_back({{"stage", "release"}, {"cycles", r.steps},

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "bpm/genesis.hpp"
+#include "bpm/relax.hpp"
 
 namespace bpm {
 
@@ -42,7 +43,7 @@ GenesisParams GenesisParams::from_json(const json& j) {
                       keys_and({"kind", "genesis", "width_m", "height_m", "radius_min_m",
                                 "radius_max_m", "porosity", "initial_porosity", "rho_ball_kg_m3",
                                 "isotropic_stress_Pa", "bond_gap_m", "floater_contacts",
-                                "strip_depth_m", "equilibrium_ratio", "seed"},
+                                "strip_depth_m", "equilibrium_ratio", "static_solver", "seed"},
                                LinearBondedLaw::Params::kKeys),
                       "packing (bpm)");
   GenesisParams p;
@@ -64,6 +65,7 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.floater_contacts = static_cast<int>(require_integer(j, "floater_contacts", 0, 6));
   p.strip_depth = require_positive(j, "strip_depth_m", 0.5 * std::min(p.width, p.height));
   p.equilibrium_ratio = require_positive(j, "equilibrium_ratio", 0.1);
+  p.static_solver = static_solver_from_json(j, p.static_solver);
   p.seed = static_cast<std::uint64_t>(require_integer(j, "seed", 0, (1LL << 53)));
   const std::size_t n = p.particle_count();
   if (n < 2 || n > 5'000'000)
