@@ -181,3 +181,25 @@ def test_snakemake_target_is_on_request_only(tmp_path, write_yaml):
     default = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", quick,
                                          bins).stdout)
     assert not [k for k in default if k.startswith("vtk_") or k == "export_vtk"]
+
+
+def test_force_chain_picture_draws_the_compressed_contacts(tmp_path):
+    """pipeline/figures/force_chains.py reads the exported file and draws the contacts in
+    compression only: the tiny state's 0-1 and 1-3, not 0-2, which is in tension."""
+    sys_path = str(REPO / "pipeline" / "figures")
+    import sys
+    sys.path.insert(0, sys_path)
+    try:
+        import force_chains
+    finally:
+        sys.path.remove(sys_path)
+    out = tmp_path / "s.vtu"
+    assert export("--state", tiny_state(tmp_path / "s.bin"), "--out", out).returncode == 0
+    segments, fn = force_chains.contact_segments(meshio.read(out))
+    assert fn == pytest.approx([KN * 1e-4, KN * (0.5 * 1e-5 + 4e-5)], rel=1e-6)
+    assert segments[0].ravel().tolist() == pytest.approx([0.0, 0.0, 1.9e-3, 0.0])
+    picture = tmp_path / "chains.png"
+    result = subprocess.run([str(REPO / "pipeline" / "figures" / "force_chains.py"), "--vtu",
+                             str(out), "--out", str(picture)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
