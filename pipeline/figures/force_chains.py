@@ -42,7 +42,7 @@ def draw(mesh, out, window, title):
     if len(fn) == 0:
         raise SystemExit(f"force_chains.py: no contact in compression inside y = {window} m")
     scale = fn / np.percentile(fn, 99)
-    fig, ax = plt.subplots(figsize=(4.0, 5.5), dpi=150)
+    fig, ax = plt.subplots(figsize=(4.8, 5.0), dpi=120)
     lines = LineCollection(seg, linewidths=0.2 + 2.0 * np.clip(scale, 0, 1.5),
                            array=fn / 1e3, cmap="inferno_r")
     ax.add_collection(lines)
