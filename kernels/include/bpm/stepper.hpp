@@ -92,8 +92,7 @@ class Stepper {
   void compute_forces_and_advance();
   // returns the steering sums of those balls' free dofs (zeros unless steered)
   std::array<double, 3> advance_boundary_balls(std::size_t begin, std::size_t end);
-  void steer_boundary_ball(std::size_t k, double fx, double fy, double mz, double& vx, double& vy,
-                           double& w);
+  void steer_boundary_ball(std::size_t k, double fx, double fy, double mz);
   void add_steer_sums(const BoundaryBall& b, std::array<double, 3>& sums) const;
   void check_health();
   void layout();  // chunks, seams and rings after a contact update

@@ -246,16 +246,15 @@ std::array<double, 3> Stepper::advance_boundary_balls(std::size_t begin, std::si
     if (b.dynamic_y >= 0) fy += b.dynamic_scale * b_.dynamic_stresses[b.dynamic_y](t_force);
     p.fx[q] = fx;
     p.fy[q] = fy;
-    double vx = p.vx[q], vy = p.vy[q], w = p.omega[q];
-    if (steered_) steer_boundary_ball(k, fx, fy, mz, vx, vy, w);
+    if (steered_) steer_boundary_ball(k, fx, fy, mz);  // mixes p.vx[q], p.vy[q], p.omega[q]
     if (alpha > 0.0) {
-      fx -= alpha * std::abs(fx) * std::copysign(1.0, vx);
-      fy -= alpha * std::abs(fy) * std::copysign(1.0, vy);
-      mz -= alpha * std::abs(mz) * std::copysign(1.0, w);
+      fx -= alpha * std::abs(fx) * std::copysign(1.0, p.vx[q]);
+      fy -= alpha * std::abs(fy) * std::copysign(1.0, p.vy[q]);
+      mz -= alpha * std::abs(mz) * std::copysign(1.0, p.omega[q]);
     }
-    vx = advance_damped(vx, fx, p.inv_mass[q], b.damp_x, dt);
-    vy = advance_damped(vy, fy, p.inv_mass[q], b.damp_y, dt);
-    w = w + mz * p.inv_inertia[q] * dt;
+    double vx = advance_damped(p.vx[q], fx, p.inv_mass[q], b.damp_x, dt);
+    double vy = advance_damped(p.vy[q], fy, p.inv_mass[q], b.damp_y, dt);
+    double w = p.omega[q] + mz * p.inv_inertia[q] * dt;
     if (b.prescribed & kDofX) vx = b_.histories[b.history_x](t_velocity);
     if (b.prescribed & kDofY) vy = b_.histories[b.history_y](t_velocity);
     if (b.fixed & kDofX) vx = 0.0;

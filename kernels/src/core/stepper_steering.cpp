@@ -37,13 +37,14 @@ double Stepper::steer_force_squared() const { return chunk_sum(chunk_steer_, 2);
 // The mix of advance_band.hpp for a boundary ball, with its resultant of
 // the step before (kept in steer_last_, as the sweep has overwritten p.fx),
 // which is then replaced by this step's.
-void Stepper::steer_boundary_ball(std::size_t k, double fx, double fy, double mz, double& vx,
-                                  double& vy, double& w) {
+void Stepper::steer_boundary_ball(std::size_t k, double fx, double fy, double mz) {
+  auto& p = m_.particles;
   double* last = steer_last_.data() + 3 * k;
-  const double r = m_.particles.radius[b_.balls[k].index];
-  vx = steer_.keep * vx + steer_.push * last[0];
-  vy = steer_.keep * vy + steer_.push * last[1];
-  w = steer_.keep * w + steer_.push * last[2] / (r * r);
+  const auto q = b_.balls[k].index;
+  const double r = p.radius[q];
+  p.vx[q] = steer_.keep * p.vx[q] + steer_.push * last[0];
+  p.vy[q] = steer_.keep * p.vy[q] + steer_.push * last[1];
+  p.omega[q] = steer_.keep * p.omega[q] + steer_.push * last[2] / (r * r);
   last[0] = fx; last[1] = fy; last[2] = mz;
 }
 
