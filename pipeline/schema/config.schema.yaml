@@ -331,6 +331,12 @@ properties:
         type: string
         enum: [fire, local_damping]
         default: fire
+      allow_unconverged:
+        description: "An increment that does not reach equilibrium_ratio in max_steps_per_increment
+          stops the run (exit 3) unless this is true; the run then goes on and every metric is
+          marked unconverged (in its unit, in the results database too)."
+        type: boolean
+        default: false
       max_steps_per_increment:
         description: Relaxation steps after which an increment stops unconverged.
         unit: "1"

@@ -77,6 +77,23 @@ TEST(Uniaxial, DISABLED_SeedSpread) {
               100 * e_sd / e, nu, nu_sd);
 }
 
+// No wrong number with exit 0: an increment that does not converge stops the
+// run, unless allowed; then every metric carries the mark.
+TEST(Uniaxial, UnconvergedIncrementStopsOrMarksTheMetrics) {
+  auto p = uniaxial_params();
+  p.relax.max_steps = 200;  // far too few for a ratio of 1e-4
+  auto m = small_specimen();
+  EXPECT_THROW(bpm::run_uniaxial(m, p), bpm::SimulationError);
+  p.allow_unconverged = true;
+  auto m2 = small_specimen();
+  const auto r = bpm::run_uniaxial(m2, p);
+  EXPECT_EQ(r["unconverged_increments"].get<int>(), 3);
+  for (const auto& metric : r["metrics"]) {
+    EXPECT_TRUE(metric["unconverged"].get<bool>());
+    EXPECT_NE(metric["unit"].get<std::string>().find("(unconverged)"), std::string::npos);
+  }
+}
+
 TEST(Uniaxial, RefusesDecreasingStresses) {
   try {
     bpm::UniaxialParams::from_json({{"mode", "uniaxial"}, {"stresses_Pa", {2e7, 1e7}},

@@ -62,8 +62,20 @@ Case fit(const std::string& name, double T, double R, std::vector<std::string> n
           "--params f.json --waves w.json --out o.json", 3, std::move(needles)};
 }
 
+// A uniaxial test whose increments cannot reach the ratio in the steps allowed.
+Case unconverged_uniaxial() {
+  const json p = {{"mode", "uniaxial"}, {"stresses_Pa", {1e6, 2e6}}, {"equilibrium_ratio", 1e-9},
+                  {"damping", 0.7}, {"max_steps_per_increment", 100}};
+  return {"UniaxialDidNotConverge", "compress",
+          {{"c.json", text(p)}, {"in.state", Catalogue::state}},
+          "--params c.json --state in.state --out-dir out", 3,
+          {"uniaxial test at 1 MPa did not reach the force ratio 1e-09 in 100 steps",
+           "set allow_unconverged"}};
+}
+
 std::vector<Case> cases() {
   return {
+      unconverged_uniaxial(),
       speed("ExtractNoArrival", [](double) { return 0.0; },
             {"'in.trace' section 0: no arrival: the peak vy is 0 m/s, allowed > 0"}),
       speed("ExtractOnlyDownwardMotion", [](double t) { return -std::abs(pulse(t)) - 1e-9; },

@@ -23,6 +23,9 @@ namespace bpm {
 struct UniaxialParams {
   std::vector<double> stresses;  // Pa, increasing, compression positive
   RelaxSettings relax;
+  // An increment that does not reach the ratio stops the run (SimulationError)
+  // unless this is set; the run then goes on and marks every metric.
+  bool allow_unconverged = false;
   static UniaxialParams from_json(const json& j);
 };
 

@@ -158,6 +158,10 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
     const auto r = relax(s, rs, "genesis: release");
     log.steps.push_back({{"stage", "release"}, {"cycles", r.steps},
                          {"mean_force_ratio", r.ratio}, {"converged", r.converged}});
+    if (!r.converged)  // the wave tests need the rock at rest
+      throw SimulationError("genesis: the release did not reach the force ratio " +
+                            number_text(rs.ratio) + " in " + std::to_string(r.steps) +
+                            " steps (ratio " + number_text(r.ratio) + ")");
   }
   m.particles.restore_physical_inertia();
   for (std::size_t i = 0; i < m.particles.size(); ++i) {

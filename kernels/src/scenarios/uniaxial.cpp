@@ -9,7 +9,7 @@ namespace bpm {
 
 UniaxialParams UniaxialParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stresses_Pa", "equilibrium_ratio", "damping",
-                          "max_steps_per_increment", "static_solver"},
+                          "max_steps_per_increment", "static_solver", "allow_unconverged"},
                       "compress (uniaxial)");
   UniaxialParams p;
   p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
@@ -20,6 +20,7 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   p.relax.solver = static_solver_from_json(j, p.relax.solver);
+  p.allow_unconverged = optional_bool(j, "allow_unconverged", false);
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   return p;
 }
@@ -67,6 +68,7 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
   double prev_sigma = 0.0, prev_eps = 0.0;
   std::vector<double> tangent, secant, nu;
   long total_steps = 0;
+  int unconverged = 0;  // increments (allowed only with allow_unconverged)
   for (std::size_t k = 0; k < p.stresses.size(); ++k) {
     const double sigma = p.stresses[k];
     BoundaryCondition bot{.group = "bottom", .fixed = kDofX | kDofY | kDofRot};
@@ -76,6 +78,15 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
     Stepper s(m, static_step_settings(p.relax.damping), build_boundaries(m, {bot, tp}));
     const RelaxResult r = relax(s, p.relax, "uniaxial " + std::to_string(sigma / 1e6) + " MPa");
     total_steps += r.steps;
+    if (!r.converged) {
+      if (!p.allow_unconverged)
+        throw SimulationError("uniaxial test at " + number_text(sigma / 1e6) +
+                              " MPa did not reach the force ratio " + number_text(p.relax.ratio) +
+                              " in " + std::to_string(r.steps) + " steps (ratio " +
+                              number_text(r.ratio) + "): its E and nu would be wrong; raise " +
+                              "max_steps_per_increment, or set allow_unconverged to keep the run");
+      ++unconverged;
+    }
     const StripMeans now = means();
     const double eps_y = -((now.top_y - m0.top_y) - (now.bottom_y - m0.bottom_y)) / b0.height();
     const double eps_x = ((now.right_x - m0.right_x) - (now.left_x - m0.left_x)) / b0.width();
@@ -130,6 +141,13 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
       {{"name", "poisson_ratio"}, {"value", nu_m}, {"unit", "1"}},
       {{"name", "uniaxial_steps"}, {"value", total_steps}, {"unit", "1"}},
   });
+  if (unconverged > 0) {  // every metric carries the mark, in the results database too
+    out["unconverged_increments"] = unconverged;
+    for (auto& metric : out["metrics"]) {
+      metric["unconverged"] = true;
+      metric["unit"] = metric["unit"].get<std::string>() + " (unconverged)";
+    }
+  }
   return out;
 }
 
