@@ -35,6 +35,22 @@ struct WaveTestParams {
   static WaveTestParams from_json(const json& j);
 };
 
+// The keys every wave run reads alike (the resolution test here, the joint
+// run of joint_dynamic.hpp): the Ricker pulse, the step and duration, the
+// probes, the top's dashpot speeds and the record interval.
+template <class Run>
+void read_wave_run_keys(const json& j, Run& p) {
+  p.frequency = require_positive(j, "frequency_Hz", 1e8);
+  p.amplitude = require_positive(j, "amplitude_m_s", 100.0);
+  p.shift_periods = require_number(j, "shift_periods", 0.5, 100.0);
+  p.dt = require_positive(j, "dt_s", 1.0);
+  p.duration = require_positive(j, "duration_s", 100.0);
+  p.probes_per_section = static_cast<int>(require_integer(j, "probes_per_section", 1, 1000));
+  p.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
+  p.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
+  p.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
+}
+
 // Probe balls: for each section, `per_section` balls nearest to points
 // spread evenly across the width, at mid-width of equal slices.
 struct Probes {

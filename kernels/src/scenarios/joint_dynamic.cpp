@@ -41,18 +41,10 @@ JointInjectParams JointInjectParams::from_json(const json& j) {
                       "dynamic-inject (joint mode)");
   JointInjectParams p;
   p.stress = require_positive(j, "stress_Pa", 1e10);
-  p.frequency = require_positive(j, "frequency_Hz", 1e8);
-  p.amplitude = require_positive(j, "amplitude_m_s", 100.0);
-  p.shift_periods = require_number(j, "shift_periods", 0.5, 100.0);
-  p.dt = require_positive(j, "dt_s", 1.0);
-  p.duration = require_positive(j, "duration_s", 100.0);
+  read_wave_run_keys(j, p);
   p.input_height = require_number(j, "input_height_m", 0.0, 100.0);
   p.reflected_offset = require_positive(j, "reflected_offset_m", 100.0);
   p.top_offset = require_number(j, "top_offset_m", 0.0, 100.0);
-  p.probes_per_section = static_cast<int>(require_integer(j, "probes_per_section", 1, 1000));
-  p.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
-  p.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
-  p.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
   p.snapshot_half_band = require_number(j, "snapshot_half_band_m", 0.0, 100.0);
   if (!j.contains("transition") || !j.at("transition").is_object())
     throw InputError("missing parameter object 'transition'");

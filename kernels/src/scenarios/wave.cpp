@@ -19,16 +19,8 @@ WaveTestParams WaveTestParams::from_json(const json& j) {
                           "record_every", "polarization"},
                       "dynamic-inject");
   WaveTestParams w;
-  w.frequency = require_positive(j, "frequency_Hz", 1e8);
-  w.amplitude = require_positive(j, "amplitude_m_s", 100.0);
-  w.shift_periods = require_number(j, "shift_periods", 0.5, 100.0);
-  w.dt = require_positive(j, "dt_s", 1.0);
-  w.duration = require_positive(j, "duration_s", 100.0);
+  read_wave_run_keys(j, w);
   w.sections = require_number_list(j, "sections_m", 0.0, 100.0);
-  w.probes_per_section = static_cast<int>(require_integer(j, "probes_per_section", 1, 1000));
-  w.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
-  w.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
-  w.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
   if (j.contains("polarization")) {
     const std::string pol = require_string(j, "polarization");
     if (pol != "P" && pol != "S")
