@@ -74,6 +74,8 @@ def packing_params(config, case):
         params.update({k: pack[k] for k in bpm_genesis_keys(pack)})
         if "static_solver" in pack:  # optional: the kernel's default otherwise (fire)
             params["static_solver"] = pack["static_solver"]
+        # the genesis job refuses a wave timestep above its rock's critical step (timestep_check.py)
+        params["wave_dt_s"] = config["waves"]["dt_s"]
         return params
     return {
         "kind": pack["kind"],
@@ -87,6 +89,7 @@ def packing_params(config, case):
         "bond_normal_strength_N": spec["bond_normal_strength_N"],
         "bond_shear_strength_N": spec["bond_shear_strength_N"],
         "strip_depth_m": spec["strip_depth_m"],
+        "wave_dt_s": config["waves"]["dt_s"],
     }
 
 
@@ -276,9 +279,11 @@ def check_consistency(config):
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
     check_joint_profile(config)
+    check_wave_timestep(config)
 
 
 from joint_profile_check import check_joint_profile  # noqa: E402
+from timestep_check import check_wave_timestep  # noqa: E402
 
 # The joint stages' parameters live in joint_params.py, which reads packing_params above; they
 # are re-exported so that the rules keep one module to ask, and stress_label serves here too.

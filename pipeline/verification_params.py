@@ -56,7 +56,9 @@ def _lattice(config):
             "rho_ball_kg_m3": pack["rho_ball_kg_m3"], "friction": spec["friction"],
             "bond_normal_strength_N": spec["bond_normal_strength_N"],
             "bond_shear_strength_N": spec["bond_shear_strength_N"],
-            "strip_depth_m": spec["strip_depth_m"]}
+            "strip_depth_m": spec["strip_depth_m"],
+            # the packing job refuses a wave timestep above the column's critical step
+            "wave_dt_s": config["waves"]["dt_s"]}
 
 
 def speeds(config):

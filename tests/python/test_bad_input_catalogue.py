@@ -44,6 +44,16 @@ def extra_case(name):
     return lambda config: config["packings"].update({name: dict(HEXA)})
 
 
+def lattices_off_and_dt(dt):
+    """Only the BPM runs waves, but the verification columns still do."""
+    def change(config):
+        for pack in config["packings"].values():
+            if pack["kind"] != "bpm":
+                pack["enabled"] = False
+        config["waves"]["dt_s"] = dt
+    return change
+
+
 def refusal(change):
     """The one-line reason the Snakefile's checks give for the changed paper config."""
     config = copy.deepcopy(PAPER)
@@ -86,6 +96,13 @@ CONFIG_CASES = [
     ("case_name_dot_dot", extra_case(".."),
      ["packings: case name '..' is not allowed: it names a folder outside the study's"]),
     ("case_name_dot", extra_case("."), ["packings: case name '.' is not allowed"]),
+    # a step the wave jobs would refuse, refused before they are scheduled (timestep_check.py)
+    ("dt_above_lattice_critical", setting("waves.dt_s", 7e-8),
+     ["waves.dt_s = 7e-08 s exceeds the critical wave timestep of packings.hexa_kn_ks "
+      "(hexagonal)", "(allowed range (0, 6.45699e-08] s)"]),
+    ("dt_above_verification_critical", lattices_off_and_dt(1.2e-7),
+     ["waves.dt_s = 1.2e-07 s exceeds the critical wave timestep of the verification columns",
+      "(allowed range (0, 1.13313e-07] s)"]),
 ]
 
 
@@ -101,7 +118,8 @@ def test_config_is_refused_naming_key_and_value(change, needles):
 @pytest.mark.parametrize("override, needle", [
     ({"waves": {"dt_s": math.nan}}, "waves.dt_s = nan is not a finite number"),
     ({"packings": {"..": HEXA}}, "packings: case name '..' is not allowed"),
-], ids=["nan", "case_dot_dot"])
+    ({"waves": {"dt_s": 7e-8}}, "exceeds the critical wave timestep of packings.hexa_kn_ks"),
+], ids=["nan", "case_dot_dot", "dt_above_critical"])
 def test_snakemake_exits_1_before_any_job(tmp_path, stub_bin, override, needle):
     config = tmp_path / "bad.yaml"
     config.write_text(yaml.safe_dump({"bin_dir": str(stub_bin), **override}))

@@ -43,7 +43,8 @@ def test_packing_params_hold_every_executable_field(config):
     assert p["ks_N_per_m"] == pytest.approx(6.2e10 / 2.5)
     assert set(p) == {"kind", "width_m", "height_m", "radius_m", "kn_N_per_m", "ks_N_per_m",
                       "rho_ball_kg_m3", "friction", "bond_normal_strength_N",
-                      "bond_shear_strength_N", "strip_depth_m"}
+                      "bond_shear_strength_N", "strip_depth_m", "wave_dt_s"}
+    assert p["wave_dt_s"] == config["waves"]["dt_s"]  # checked by the packing job
 
 
 def test_inject_params_use_reported_speed_for_duration_and_boundary(config):

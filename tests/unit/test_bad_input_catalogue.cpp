@@ -106,6 +106,11 @@ std::vector<Case> cases() {
       packing("PackingUnknownKey", with(p, "kn_N_m", 1.0), {"unknown parameter 'kn_N_m'", "allowed:"}),
       packing("PackingBadKind", with(p, "kind", "square"),
               {"'kind' = \"square\"", "rectangular, hexagonal"}),
+      // the waves' timestep, checked against the packing as soon as it is built
+      packing("PackingWaveTimestepAboveCritical", with(p, "wave_dt_s", 1e-6),
+              {"p.json", "'wave_dt_s' = 1e-06", "critical wave timestep", "allowed range (0, "}),
+      packing("PackingWaveTimestepOutOfRange", with(p, "wave_dt_s", -1.0),
+              {"'wave_dt_s' = -1", "(0, 1e-05]"}),
 
       compress("CompressMissingMode", text(with(uniaxial(), "mode", nullptr)),
                {"missing parameter 'mode'"}),

@@ -16,6 +16,7 @@
 
 #include "bpm/boundary.hpp"
 #include "bpm/stepper.hpp"
+#include "bpm/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {
@@ -182,6 +183,29 @@ TEST(CriticalTimestepAbsorbing, HalvedDensityLowersItBySqrt2) {
     held.fixed = kDofX;
     auto b2 = build_boundaries(plain, {held});
     EXPECT_NEAR(critical_timestep(plain) / dt0, 1.0, kRoundOff);
+  }
+}
+
+// wave_critical_timestep, against which the packing stage checks the waves'
+// dt (docs/timestep.md), is the step of the wave run itself: the model once
+// the wave test's boundaries are built. By hand it is a top-row ball's at
+// half mass: 4 springs in the hexagonal lattice, 3 in the rectangular one.
+TEST(CriticalTimestepWaveRun, PackingCheckIsTheWaveRunsStep) {
+  for (const auto& [c, top_springs] : {std::pair{LatticeCase{"hexagonal", 6, 6.2e10, 2.48e10, 2977.0, 0.665e-3}, 4},
+                                       std::pair{LatticeCase{"rectangular", 4, 6.2e10, 0.0, 3438.0, 0.665e-3}, 3}}) {
+    Model m = small_lattice(c);
+    const double predicted = wave_critical_timestep(m);
+    const double mass = c.rho * kPi * c.r * c.r * kThickness;
+    const double by_hand = std::sqrt(0.5 * mass / (top_springs * (c.kn + c.ks)));
+    EXPECT_NEAR(predicted / by_hand, 1.0, kRoundOff) << c.kind;
+    WaveTestParams w{};
+    w.frequency = 2e4;
+    w.amplitude = 1e-3;
+    w.shift_periods = 1.5;
+    w.absorb_cp = lattice_cp(c.kind, c.kn, c.ks, c.rho);
+    w.absorb_cs = lattice_cs(c.kind, c.kn, c.ks, c.rho);
+    auto b = build_boundaries(m, wave_test_boundaries(m, w));
+    EXPECT_NEAR(predicted / critical_timestep(m), 1.0, kRoundOff) << c.kind;
   }
 }
 

@@ -77,4 +77,10 @@ std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTe
 // speed over the amplitude (wave.cpp).
 Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress);
 
+// The critical timestep a wave run of this model will have: the absorbing top
+// strip stands for half a continuing medium, so its balls run at half mass
+// (boundary.cpp), which raises their stiffness per mass. The packing stage
+// checks the waves' dt against it before any wave job (docs/timestep.md).
+double wave_critical_timestep(const Model& m);
+
 }  // namespace bpm

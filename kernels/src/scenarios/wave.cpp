@@ -202,4 +202,14 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   return t;
 }
 
+double wave_critical_timestep(const Model& m) {
+  Model halved = m;  // a copy: the check leaves the packing as it was built
+  auto& p = halved.particles;
+  for (auto i : halved.members("top")) {
+    p.inv_mass[i] *= 2.0;
+    p.inv_inertia[i] *= 2.0;
+  }
+  return critical_timestep(halved);
+}
+
 }  // namespace bpm
