@@ -7,10 +7,13 @@ specimen:
   width_m: 0.03
   height_m: 0.2
 
-packings:
-  # The BPM's resolution chain (calibration, nine wave runs, uniaxial test) is the paper
-  # config's; here the joint chain below builds a small BPM of its own.
-  bpm: {enabled: false}
+# The BPM is the paper's rock (its genesis keys) in this small specimen: about 3,900 disks,
+# built in seconds. It runs the whole BPM branch: the calibration, the six wave runs, the
+# uniaxial test, and (at the joint's size) the joint chain below.
+
+# Three stresses of the paper's seven: the test shows E and nu are measured, not their value.
+uniaxial:
+  stresses_Pa: [2.0e+7, 6.0e+7, 1.2e+8]
 
 waves:
   # Same disks as the paper, a third of the path (146 mm from section 1 to 5): the 5 % loss

@@ -22,7 +22,12 @@ def planned_jobs(dry_run_output):
             if m[1] != "total"}
 
 
-def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
+# the rock stages a kind bpm packing adds: its calibration run (whose speed estimators count
+# among the wave runs') and its uniaxial test (rock.smk)
+BPM_STAGES = {"calibration_inject": 1, "calibration_waves": 1, "uniaxial": 1}
+
+
+def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS), with_bpm=False):
     results = workdir / "results" / "quick"
     con = sqlite3.connect(results / "results.sqlite")
     stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
@@ -32,11 +37,12 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
               if not k.startswith(("joint_", "verif"))}
     # plus one "resolution" summary per packing (resolution.smk) and the six speed estimators
     # of every wave run (speed_estimators.smk)
-    assert stages == {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
-                      "resolution": n_cases, "speed_estimators": n_cases * n_freqs}
+    expected = {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
+                "resolution": n_cases, "speed_estimators": n_cases * n_freqs + with_bpm}
+    assert stages == {**expected, **(BPM_STAGES if with_bpm else {})}
     assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
     speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
-    assert speeds == n_cases * n_freqs
+    assert speeds == n_cases * n_freqs + with_bpm  # and the BPM's calibration run
     figure = results / "figures" / "wave_speed_vs_frequency.png"
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -50,10 +56,11 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS)):
 
 
 def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
-    # the stand-ins cover the lattice slice only: no compress, so no joint stages, and no
-    # verification (extract-waves modes joint and reflection, fit-ddt)
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages and no BPM
+    # (its uniaxial test), and no verification (extract-waves modes joint and reflection, fit-ddt)
     stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False},
-                                    "verification": {"enabled": False}})
+                                    "verification": {"enabled": False},
+                                    "packings": {"bpm": {"enabled": False}}})
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, stub)
     check_study(tmp_path)
 
@@ -79,10 +86,11 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
 
 def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, write_yaml):
     (stub_bin / "packing").write_text("#!/bin/sh\necho 'error: params field kind' >&2\nexit 2\n")
-    # the stand-ins cover the lattice slice only: no compress, so no joint stages, and no
-    # verification (extract-waves modes joint and reflection, fit-ddt)
+    # the stand-ins cover the lattice slice only: no compress, so no joint stages and no BPM
+    # (its uniaxial test), and no verification (extract-waves modes joint and reflection, fit-ddt)
     stub = write_yaml("stub.yaml", {"bin_dir": str(stub_bin), "joint": {"enabled": False},
-                                    "verification": {"enabled": False}})
+                                    "verification": {"enabled": False},
+                                    "packings": {"bpm": {"enabled": False}}})
     result = run_snakemake(tmp_path, "--cores", "1", "--configfile", QUICK, stub, check=False)
     assert result.returncode != 0
     logs = list((tmp_path / "results" / "quick" / "packing").glob("*/log"))
@@ -96,7 +104,8 @@ def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, 
                            "(pipeline/bootstrap.sh)")
 def test_quick_pipeline_with_real_executables(tmp_path):
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, timeout=900)
-    con = check_study(tmp_path)
+    # the quick config runs the BPM's branch: four packings
+    con = check_study(tmp_path, n_cases=4, with_bpm=True)
     for (value,) in con.execute(
             "SELECT value FROM metrics WHERE name IN ('c_p_peak', 'c_p_xcorr', 'c_p_mean')"):
         assert 1000.0 < value < 10000.0, "implausible P-wave speed"

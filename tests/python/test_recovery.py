@@ -40,8 +40,9 @@ def pipeline_copy(root):
     config = yaml.safe_load((REPO / "configs" / "quick.yaml").read_text())
     config.update(name="recovery", bin_dir=str(root / "stub_bin"), joint={"enabled": False},
                   verification={"enabled": False})
-    config["packings"].update({"hexa_kn_ks": {"enabled": False},
-                               "hexa_kn_2.5ks": {"enabled": False}})
+    # one lattice: the stand-ins have no compress, which the BPM's uniaxial test needs
+    config["packings"] = {"hexa_kn_ks": {"enabled": False}, "hexa_kn_2.5ks": {"enabled": False},
+                          "bpm": {"enabled": False}}
     config["waves"]["frequencies_Hz"] = [20000, 40000, 80000, 160000]
     (root / "configs" / "recovery.yaml").write_text(yaml.safe_dump(config))
     return root

@@ -1,7 +1,7 @@
 """The resolution study: summary maths, the BPM's calibration wiring, and the
 quick study end to end with the real build, asserting the paper's ordering:
-organised packings within 1.5 % of their analytic speed, and (once `packing` builds the
-BPM) the BPM needing the most particles per wavelength."""
+organised packings within 1.5 % of their analytic speed, and the BPM (a small one, in the
+quick config) needing the most particles per wavelength."""
 import json
 import math
 import subprocess
@@ -129,39 +129,19 @@ def test_bpm_calibration_feeds_every_bpm_run(tmp_path, stub_bin, write_yaml):
         assert (results / "figures" / f"{name}.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def packing_builds_bpm(binary):
-    """Whether `packing` knows kind "bpm" (asked with an incomplete parameter file: cheap)."""
-    probe = REPO / "build" / ".bpm_probe.json"
-    probe.write_text('{"kind": "bpm"}')
-    try:
-        out = subprocess.run([str(binary), "--params", str(probe), "--out", "/dev/null",
-                              "--report", "/dev/null"], capture_output=True, text=True,
-                             timeout=60)
-    finally:
-        probe.unlink()
-    return "not one of" not in out.stderr
-
-
 @pytest.mark.skipif(not (REAL_BIN / "packing").exists(),
                     reason="build/bin is absent: build the C++ executables first "
                            "(pipeline/bootstrap.sh)")
-def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path, write_yaml):
-    extra = []
-    # The BPM joins once the configs enable it: its genesis still leaves a bottom
-    # strip that swallows the probe sections (docs/genesis.md), so the configs keep it off.
+def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path):
     paper = yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
     quick = yaml.safe_load(QUICK.read_text())
-    enabled = quick.get("packings", {}).get("bpm", {}).get(
-        "enabled", paper["packings"]["bpm"]["enabled"])
-    with_bpm = enabled and packing_builds_bpm(REAL_BIN / "packing")
-    if with_bpm:
-        extra.append(write_yaml("bpm.yaml", bpm_enabled()))
+    # the BPM's branch is part of the quick study, so that it runs in every test run
+    assert quick.get("packings", {}).get("bpm", {}).get("enabled",
+                                                       paper["packings"]["bpm"]["enabled"])
     # targets first: --configfile takes every argument after it
-    run_snakemake(tmp_path, *TARGETS, "--cores", "2", "--configfile", QUICK, *extra,
-                  timeout=1800)
+    run_snakemake(tmp_path, *TARGETS, "--cores", "2", "--configfile", QUICK, timeout=1800)
     metrics = resolution_metrics(tmp_path / "results" / "quick")
-    config = yaml.safe_load(QUICK.read_text())
-    expected = {"rectangular", "hexa_kn_ks", "hexa_kn_2.5ks"} | ({"bpm"} if with_bpm else set())
+    expected = {"rectangular", "hexa_kn_ks", "hexa_kn_2.5ks", "bpm"}
     assert set(metrics) == expected
     report = []
     specimen = {**paper["specimen"], **quick.get("specimen", {})}
@@ -177,14 +157,9 @@ def test_quick_resolution_study_keeps_the_papers_ordering(tmp_path, write_yaml):
         assert abs(deviation) < ORGANISED_TOLERANCE, "\n".join(report)
         # the quick frequencies are chosen so that the 5 % loss is bracketed
         assert "lambda_over_d_5pct" in m, "\n".join(report)
-    if with_bpm:
-        organised = max(metrics[c]["lambda_over_d_5pct"] for c in expected - {"bpm"})
-        bpm = metrics["bpm"].get("lambda_over_d_5pct")
-        # NaN (not in the metrics) only if the BPM loses > 5 % even at the longest wavelength
-        summary = json.loads((tmp_path / "results" / "quick" / "resolution" / "bpm" /
-                              "summary.json").read_text())
-        if bpm is None:
-            assert summary["lambda_over_d_status"] == "above threshold at the longest wavelength"
-        else:
-            assert bpm > organised, f"BPM lambda/d {bpm:.1f} <= organised {organised:.1f}"
-    assert config["name"] == "quick"
+    # the paper's ordering: the unorganised BPM needs the most particles per wavelength; the
+    # quick frequencies bracket its 5 % loss too (lambda/d 62 measured, against 19-28)
+    organised = max(metrics[c]["lambda_over_d_5pct"] for c in expected - {"bpm"})
+    bpm = metrics["bpm"].get("lambda_over_d_5pct")
+    assert bpm is not None, "the BPM's 5 % loss is not bracketed by the quick frequencies"
+    assert bpm > organised, f"BPM lambda/d {bpm:.1f} <= organised {organised:.1f}"

@@ -38,7 +38,8 @@ def test_report_of_a_small_stub_study(tmp_path, stub_bin, write_yaml):
     small = write_yaml("small.yaml", {
         "bin_dir": str(stub_bin), "joint": {"enabled": False},
         "verification": {"enabled": False},
-        "packings": {"hexa_kn_ks": {"enabled": False}, "hexa_kn_2.5ks": {"enabled": False}},
+        "packings": {"hexa_kn_ks": {"enabled": False}, "hexa_kn_2.5ks": {"enabled": False},
+                     "bpm": {"enabled": False}},  # the stand-ins have no compress
         "waves": {"frequencies_Hz": [20000, 40000, 80000]}})
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, small)
     html = tmp_path / "results" / "quick" / "snakemake-report.html"
