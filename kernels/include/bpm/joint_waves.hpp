@@ -5,7 +5,8 @@
 //
 // Extraction, from a run with the joint and a reference run without it (same
 // model, same load, same probes):
-//   input       = section-average vy at the bottom section of the joint run;
+//   input       = section-average vy at the bottom section of the joint run
+//                 (vx for an S wave: traces with meta "polarization": "S");
 //   transmitted = section-average vy at the section above the joint;
 //   reflected   = (joint run - reference run) at the section below the joint.
 //                 Below the joint the two runs differ only by the scattered
@@ -34,7 +35,7 @@ namespace bpm {
 struct JointWaveParams {
   std::size_t input_section, reflected_section, transmitted_section;
   double joint_height;   // m above the specimen bottom
-  double c_p;            // m/s, for the travel times
+  double c_p;            // m/s, for the travel times (c_s for an S wave)
   double window_pre;     // s, window start before the expected arrival (peak)
   double window_length;  // s, the same for every record
   double taper;          // 1, Tukey tapered fraction (0.05)

@@ -53,6 +53,11 @@ Window window_at(const Traces& t, double t_from, double length, const char* what
   return w;
 }
 
+// "vx" for the traces of an S wave (meta "polarization": "S"), else "vy".
+std::string wave_motion(const Traces& t) {
+  return t.meta.value("polarization", std::string("P")) == "S" ? "vx" : "vy";
+}
+
 }  // namespace
 
 JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
@@ -80,11 +85,15 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
   if (!(w.h_input < w.h_reflected && w.h_reflected < w.h_joint && w.h_joint < w.h_transmitted))
     throw InputError("sections must be ordered input < reflected < joint < transmitted in height");
 
-  const auto in = section_average(joint, p.input_section, "vy");
-  const auto above = section_average(joint, p.transmitted_section, "vy");
-  const auto below = section_average(joint, p.reflected_section, "vy");
-  const auto ref_above = section_average(reference, p.transmitted_section, "vy");
-  const auto ref_below = section_average(reference, p.reflected_section, "vy");
+  // the wave's motion: vy for a P wave, vx for an S wave (the traces' polarization)
+  const std::string motion = wave_motion(joint);
+  if (wave_motion(reference) != motion)
+    throw InputError("the reference traces carry another polarization than the joint run's");
+  const auto in = section_average(joint, p.input_section, motion.c_str());
+  const auto above = section_average(joint, p.transmitted_section, motion.c_str());
+  const auto below = section_average(joint, p.reflected_section, motion.c_str());
+  const auto ref_above = section_average(reference, p.transmitted_section, motion.c_str());
+  const auto ref_below = section_average(reference, p.reflected_section, motion.c_str());
   std::vector<double> scattered(below.size());
   for (std::size_t n = 0; n < below.size(); ++n) scattered[n] = below[n] - ref_below[n];
 
