@@ -57,6 +57,10 @@ def dynamic_of(d):
                      "energy_norm_peak", "residual_rms_T", "residual_rms_R"):
             row[name + tag] = _metric(d, name + suffix)
     row["band_f_lo_Hz"], row["band_f_hi_Hz"] = _metric(d, "band_f_lo"), _metric(d, "band_f_hi")
+    # the DDT inverted at the input's spectral peak alone, and d ln K / d ratio there
+    for side in ("T", "R"):
+        row[f"K_{side}_at_peak_Pa_per_m"] = _metric(d, f"K_{side}_at_peak")
+        row[f"K_{side}_at_peak_sensitivity"] = _metric(d, f"K_{side}_at_peak_sensitivity")
     return row
 
 
@@ -85,6 +89,9 @@ def series_row(s, f, compress, d, run, w, c_p, width_m):
     row = {"stress_Pa": s, "frequency_Hz": f, **dynamic_of(d), **static_at(compress, s)}
     row["K_T_over_K_inc"] = _ratio(row["K_T_Pa_per_m"], row["K_inc_Pa_per_m"])
     row["K_R_over_K_inc"] = _ratio(row["K_R_Pa_per_m"], row["K_inc_Pa_per_m"])
+    for side in ("T", "R"):
+        row[f"K_{side}_at_peak_over_K_inc"] = _ratio(row[f"K_{side}_at_peak_Pa_per_m"],
+                                                     row["K_inc_Pa_per_m"])
     row["wavelength_m"] = c_p / f
     row["contact_spacing_m"] = contact_spacing(compress, s, width_m)
     row["inject_wall_time_s"] = run["wall_time_s"]
@@ -141,7 +148,8 @@ def joint_summary(stresses, compress, ddts, injects, inject_runs, waves, series=
                 metrics.append({"name": f"{name}_{tag}", "value": row[key], "unit": unit})
     for row in srows:
         tag = f"{stress_label(row['stress_Pa'])}MPa_{row['frequency_Hz'] / 1e3:g}kHz"
-        for key in ("K_T_Pa_per_m", "K_R_Pa_per_m", "K_T_over_K_inc", "K_R_over_K_inc"):
+        for key in ("K_T_Pa_per_m", "K_R_Pa_per_m", "K_T_over_K_inc", "K_R_over_K_inc",
+                    "K_T_at_peak_over_K_inc", "K_R_at_peak_over_K_inc"):
             if row[key] is not None:
                 name = key.replace("_Pa_per_m", "")
                 metrics.append({"name": f"{name}_{tag}", "value": row[key],

@@ -59,6 +59,18 @@ def series_rows(s):
             out.append(row(f"K_{side} / K_inc at the lowest frequency ({low['frequency_Hz'] / 1e3:g}"
                            f" kHz), {stress / 1e6:g} MPa", q, "→ 1 (theory)", "±15 %",
                            near(q, 1.0, 0.15), "{:.2f}"))
+        # why the band fit may miss: the DDT inverted at the peak bin alone, and how far an
+        # error of 0.01 in the ratio moves it there (docs/ddt.md, "One frequency at a time")
+        for side in ("T", "R"):
+            q = low.get(f"K_{side}_at_peak_over_K_inc")
+            out.append(row(f"K_{side} at the input's spectral peak alone / K_inc, lowest frequency"
+                           f" ({low['frequency_Hz'] / 1e3:g} kHz), {stress / 1e6:g} MPa", q,
+                           "→ 1 (theory)", "±15 %", None if q is None else near(q, 1.0, 0.15),
+                           "{:.2f}"))
+            sens = low.get(f"K_{side}_at_peak_sensitivity")
+            out.append(row(f"change of K_{side} for 0.01 in |{side}| at that peak, "
+                           f"{stress / 1e6:g} MPa (%)", None if sens is None else abs(sens),
+                           "–", "–", None, "{:.0f}"))
     return out
 
 

@@ -37,10 +37,11 @@ def stress(**over):
     return report_joint.stress_rows(r)
 
 
-def series(q):
+def series(q, at_peak=1.0):
     return report_joint.series_rows({"frequency_series": [
         {"stress_Pa": 25e6, "frequency_Hz": f, "K_T_over_K_inc": q if f == 8e3 else 3.0,
-         "K_R_over_K_inc": 1.0} for f in (8e3, 30e3)]})
+         "K_R_over_K_inc": 1.0, "K_T_at_peak_over_K_inc": at_peak if f == 8e3 else 3.0,
+         "K_T_at_peak_sensitivity": 26.0} for f in (8e3, 30e3)]})
 
 
 def joint(tmp_path, compress=None, runs=None, wall=100.0, energy_sum=1.0):
@@ -112,6 +113,9 @@ RULES = [
      "dynamic / static (K_T", 1.0, None, False),
     ("K_T / K_inc at the lowest frequency ±15 %", lambda x, _: series(x),
      "K_T / K_inc at the lowest", 0.85, 1.15, True),
+    ("K_T at the peak bin / K_inc at the lowest frequency ±15 %",
+     lambda x, _: series(1.0, at_peak=x), "K_T at the input's spectral peak alone", 0.85, 1.15,
+     True),
     ("energy budget sum ±2 %", lambda x, t: joint(t, energy_sum=x), "energy budget at",
      0.98, 1.02, True),
     ("stiffness rise >= 10×", lambda x, t: joint(t, compress={"stiffness_rise_1_120MPa": x}),

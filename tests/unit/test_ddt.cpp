@@ -31,6 +31,34 @@ TEST(Ddt, FormulasAreConsistent) {
   }
 }
 
+// One frequency at a time: the inversion returns the K the formulas were
+// given (round-off: x^2 >= 0.03 here, so 1/|T|^2 - 1 loses at most two
+// digits of 16), and the sensitivity is the derivative of ln K, checked by
+// central differences (step 1e-6: truncation ~ (1e-6 / x^2)^2, far below 1e-6).
+TEST(Ddt, OneFrequencyInversionAndItsSensitivity) {
+  for (double K : {1e11, 1.2e12}) {
+    for (double f : {5e3, 15e3, 40e3}) {
+      const double w = 2.0 * bpm::kPi * f;
+      const double T = bpm::ddt::transmission(w, K, kZ), R = bpm::ddt::reflection(w, K, kZ);
+      const auto t = bpm::ddt::stiffness_from_transmission(w, T, kZ);
+      const auto r = bpm::ddt::stiffness_from_reflection(w, R, kZ);
+      EXPECT_NEAR(t.K / K, 1.0, 1e-12);
+      EXPECT_NEAR(r.K / K, 1.0, 1e-12);
+      const double h = 1e-6;
+      const double dT = (std::log(bpm::ddt::stiffness_from_transmission(w, T + h, kZ).K) -
+                         std::log(bpm::ddt::stiffness_from_transmission(w, T - h, kZ).K)) / (2 * h);
+      const double dR = (std::log(bpm::ddt::stiffness_from_reflection(w, R + h, kZ).K) -
+                         std::log(bpm::ddt::stiffness_from_reflection(w, R - h, kZ).K)) / (2 * h);
+      EXPECT_NEAR(t.sensitivity / dT, 1.0, 1e-6);
+      EXPECT_NEAR(r.sensitivity / dR, 1.0, 1e-6);
+    }
+  }
+  // no finite K fits a ratio of 1 or more, or of 0
+  for (double ratio : {0.0, 1.0, 1.01})
+    EXPECT_TRUE(std::isnan(bpm::ddt::stiffness_from_transmission(1e5, ratio, kZ).K) &&
+                std::isnan(bpm::ddt::stiffness_from_reflection(1e5, ratio, kZ).K));
+}
+
 TEST(Ddt, EnergyBandOfARicker) {
   // |I| ~ f^2 exp(-f^2/fp^2): above 10 % of its peak between 0.196 fp and 2.212 fp
   const double fp = 15e3, df = 50.0;

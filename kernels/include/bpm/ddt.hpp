@@ -31,6 +31,18 @@ double reflection(double omega, double K, double Z);    // |R|
 double group_delay(double omega, double K, double Z);   // s, Eq. 3
 inline double literal_eq1_stiffness(double K_standard) { return 4.0 * K_standard; }
 
+// The DDT inverted at one frequency (docs/ddt.md, "One frequency at a time"):
+//   from |T|: x^2 = 1/|T|^2 - 1;  from |R|: x^2 = |R|^2 / (1 - |R|^2);  K = w Z / (2x),
+// and how a measurement error carries into K:
+//   d ln K / d|T| = 1 / (|T|^3 x^2),   d ln K / d|R| = -1 / (|R| (1 - |R|^2)).
+// A ratio outside (0, 1) fits no finite K: NaN, which the caller leaves out.
+struct OneFrequency {
+  double K;            // Pa/m
+  double sensitivity;  // d ln K / d(ratio), 1
+};
+OneFrequency stiffness_from_transmission(double omega, double T, double Z);
+OneFrequency stiffness_from_reflection(double omega, double R, double Z);
+
 // The band where the input carries energy: the contiguous run of bins around
 // the spectral maximum where |I| > fraction * max|I|.
 struct Band {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <eigen3/Eigen/Dense>
 #include <eigen3/unsupported/Eigen/LevenbergMarquardt>
 
@@ -24,6 +25,22 @@ double reflection(double omega, double K, double Z) {
 double group_delay(double omega, double K, double Z) {
   const double a = 2.0 * K / Z;
   return a / (a * a + omega * omega);
+}
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+OneFrequency stiffness_from_transmission(double omega, double T, double Z) {
+  if (!(T > 0.0 && T < 1.0)) return {kNaN, kNaN};
+  const double x2 = 1.0 / (T * T) - 1.0;
+  return {omega * Z / (2.0 * std::sqrt(x2)), 1.0 / (T * T * T * x2)};
+}
+
+OneFrequency stiffness_from_reflection(double omega, double R, double Z) {
+  if (!(R > 0.0 && R < 1.0)) return {kNaN, kNaN};
+  const double x2 = R * R / (1.0 - R * R);
+  return {omega * Z / (2.0 * std::sqrt(x2)), -1.0 / (R * (1.0 - R * R))};
 }
 
 Band energy_band(const std::vector<double>& frequency, const std::vector<double>& amplitude,
