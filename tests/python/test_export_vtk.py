@@ -176,8 +176,9 @@ def test_snakemake_target_is_on_request_only(tmp_path, write_yaml):
     plan = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "export_vtk",
                                       "--configfile", quick, bins).stdout)
     stresses = len(yaml.safe_load(quick.read_text())["joint"]["stresses_Pa"])
+    # the quick study's four packings (three lattices and the BPM) and the BPM's uniaxial state
     assert {k: v for k, v in plan.items() if k.startswith("vtk_")} == {
-        "vtk_packing": 3, "vtk_joint_compress": 2, "vtk_joint_waves": stresses}
+        "vtk_packing": 4, "vtk_uniaxial": 1, "vtk_joint_compress": 2, "vtk_joint_waves": stresses}
     default = planned_jobs(run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", quick,
                                          bins).stdout)
     assert not [k for k in default if k.startswith("vtk_") or k == "export_vtk"]
