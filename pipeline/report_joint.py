@@ -68,7 +68,7 @@ def series_rows(s):
                            "→ 1 (theory)", "±15 %", None if q is None else near(q, 1.0, 0.15),
                            "{:.2f}"))
             sens = low.get(f"K_{side}_at_peak_sensitivity")
-            out.append(row(f"change of K_{side} for 0.01 in |{side}| at that peak, "
+            out.append(row(f"change of K_{side} for 0.01 in \\|{side}\\| at that peak, "
                            f"{stress / 1e6:g} MPa (%)", None if sens is None else abs(sens),
                            "–", "–", None, "{:.0f}"))
     return out
