@@ -49,5 +49,8 @@ recover_stale_lock() {
 
 [[ "${BPMWAVE_SKIP_BOOTSTRAP:-0}" == 1 ]] || pipeline/bootstrap.sh
 recover_stale_lock
-# ARGS before --configfile, which would take every following word as a config file
-exec snakemake --cores 2 --rerun-incomplete "$@" --configfile "configs/$config.yaml"
+# ARGS before --configfile, which would take every following word as a config file.
+# --scheduler greedy: Snakemake's default ILP scheduler solves a linear program each time jobs
+# finish; with 200 jobs on 2 cores that costs more than it saves (measured side by side: the
+# paper study 822 -> 790 s, the quick one 132 -> 113 s, the same bytes in every artefact).
+exec snakemake --cores 2 --scheduler greedy --rerun-incomplete "$@" --configfile "configs/$config.yaml"
