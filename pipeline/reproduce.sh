@@ -53,4 +53,9 @@ recover_stale_lock
 # --scheduler greedy: Snakemake's default ILP scheduler solves a linear program each time jobs
 # finish; with 200 jobs on 2 cores that costs more than it saves (measured side by side: the
 # paper study 822 -> 790 s, the quick one 132 -> 113 s, the same bytes in every artefact).
-exec snakemake --cores 2 --scheduler greedy --rerun-incomplete "$@" --configfile "configs/$config.yaml"
+# --force-use-threads: Snakemake 7 otherwise runs every `run:` job in a new Python process that
+# parses the whole workflow again, about 1.3 s a job, where most of ours take 0.03-0.3 s (the
+# quick study: 113 -> 32 s). Our run blocks only build parameters, start an executable and write
+# JSON, which threads can do side by side (pipeline/stage_runner.py).
+exec snakemake --cores 2 --scheduler greedy --force-use-threads --rerun-incomplete "$@" \
+    --configfile "configs/$config.yaml"

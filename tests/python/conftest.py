@@ -14,9 +14,14 @@ SNAKEMAKE = shutil.which("snakemake") or "/usr/bin/snakemake"
 NOTHING_TO_DO = "Nothing to be done"
 
 
+# as pipeline/reproduce.sh runs it: run blocks in threads, not one new Python process each
+LOCAL_MODE = ("--scheduler", "greedy", "--force-use-threads")
+
+
 def run_snakemake(workdir, *args, check=True, timeout=600):
     """Run the repository's Snakefile with its outputs (and .snakemake/) inside workdir."""
-    command = [SNAKEMAKE, "-s", str(REPO / "Snakefile"), "-d", str(workdir), *map(str, args)]
+    command = [SNAKEMAKE, "-s", str(REPO / "Snakefile"), "-d", str(workdir), *LOCAL_MODE,
+               *map(str, args)]
     result = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
     if check and result.returncode != 0:
         raise AssertionError(f"{' '.join(command)} failed:\n{result.stdout}\n{result.stderr}")
