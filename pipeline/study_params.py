@@ -55,33 +55,10 @@ def packing_params(config, case):
     spec = config["specimen"]
     pack = config["packings"][case]
     kn = spec["kn_N_per_m"]
-    if pack["kind"] == "bpm":
-        missing = [k for k in bpm_genesis_keys(pack) if k not in pack]
-        if missing:
-            raise ValueError(f"packings.{case}: kind bpm needs {', '.join(missing)}")
-        params = {
-            "kind": "bpm",
-            "width_m": spec["width_m"],
-            "height_m": spec["height_m"],
-            "kn_N_per_m": kn,
-            "ks_N_per_m": kn * pack["ks_over_kn"],
-            "rho_ball_kg_m3": pack["rho_ball_kg_m3"],
-            "friction": spec["friction"],
-            "bond_normal_strength_N": spec["bond_normal_strength_N"],
-            "bond_shear_strength_N": spec["bond_shear_strength_N"],
-            "strip_depth_m": spec["strip_depth_m"],
-        }
-        params.update({k: pack[k] for k in bpm_genesis_keys(pack)})
-        if "static_solver" in pack:  # optional: the kernel's default otherwise (fire)
-            params["static_solver"] = pack["static_solver"]
-        # the genesis job refuses a wave timestep above its rock's critical step (timestep_check.py)
-        params["wave_dt_s"] = config["waves"]["dt_s"]
-        return params
-    return {
+    params = {
         "kind": pack["kind"],
         "width_m": spec["width_m"],
         "height_m": spec["height_m"],
-        "radius_m": spec["radius_m"],
         "kn_N_per_m": kn,
         "ks_N_per_m": kn * pack["ks_over_kn"],
         "rho_ball_kg_m3": pack["rho_ball_kg_m3"],
@@ -89,8 +66,19 @@ def packing_params(config, case):
         "bond_normal_strength_N": spec["bond_normal_strength_N"],
         "bond_shear_strength_N": spec["bond_shear_strength_N"],
         "strip_depth_m": spec["strip_depth_m"],
+        # the packing job refuses a wave timestep above its critical step (timestep_check.py)
         "wave_dt_s": config["waves"]["dt_s"],
     }
+    if pack["kind"] != "bpm":
+        params["radius_m"] = spec["radius_m"]
+        return params
+    missing = [k for k in bpm_genesis_keys(pack) if k not in pack]
+    if missing:
+        raise ValueError(f"packings.{case}: kind bpm needs {', '.join(missing)}")
+    params.update({k: pack[k] for k in bpm_genesis_keys(pack)})
+    if "static_solver" in pack:  # optional: the kernel's default otherwise (fire)
+        params["static_solver"] = pack["static_solver"]
+    return params
 
 
 def analytic_speeds_m_s(kind, kn, ks, rho_ball):

@@ -32,9 +32,10 @@ TEST(Ddt, FormulasAreConsistent) {
 }
 
 // One frequency at a time: the inversion returns the K the formulas were
-// given (round-off: x^2 >= 0.03 here, so 1/|T|^2 - 1 loses at most two
+// given (round-off: x^2 >= 0.028 here, so 1/|T|^2 - 1 loses at most two
 // digits of 16), and the sensitivity is the derivative of ln K, checked by
-// central differences (step 1e-6: truncation ~ (1e-6 / x^2)^2, far below 1e-6).
+// central differences (step 1e-6: truncation ~ (1e-6 / d)^2, d the ratio's
+// distance from 0 or 1, at least 0.002 here: below 1e-6).
 TEST(Ddt, OneFrequencyInversionAndItsSensitivity) {
   for (double K : {1e11, 1.2e12}) {
     for (double f : {5e3, 15e3, 40e3}) {

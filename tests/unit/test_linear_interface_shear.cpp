@@ -107,8 +107,8 @@ void check_interface(double spec, const bpm::Traces& ref) {
               r["band"]["f_lo_Hz"].get<double>(), r["band"]["f_hi_Hz"].get<double>());
   EXPECT_TRUE(waves.diagnostics["warnings"].empty()) << waves.diagnostics["warnings"].dump();
   // Budget: the shear chain's DDT carries K cos(qa/2) as the P chain's, with
-  // qa/2 = w r / c_s, 1.6 times the P column's: cos(qa/2) > 0.999 in the band
-  // (0.1 %); the 400 us window cuts the softest interface's tail as for P
+  // qa/2 = w r / c_s, 1.6 times the P column's: cos(qa/2) > 0.9989 up to the
+  // band's top, 32.7 kHz (a 0.1 % bias); the 400 us window cuts the softest interface's tail as for P
   // (0.34 % of the energy). Measured: K_T +0.007, -0.062, -0.079 %, K_R
   // -0.112, -0.042, -0.055 % and max ||R|^2+|T|^2-1| 0.31, 0.06, 0.03 % at
   // K_s = 0.1, 1, 3 w Z_s. So 0.4 % on K (3.6x the worst) and 0.5 % on the

@@ -94,17 +94,16 @@ json metric(const std::string& name, double value, const char* unit) {
 // K from |T| and from |R| at the input's spectral peak alone, and their
 // sensitivities to the ratio: where |T| is near 1, a small error in it moves
 // the band fit's low-frequency bins far (docs/ddt.md, "One frequency at a time").
-void add_peak_inversions(json& m, const Basis& b, std::size_t peak, double w_peak, double Z,
-                         const std::string& suffix) {
+void add_peak_inversions(json& m, const Basis& b, std::size_t peak, double w_peak, double Z) {
   const auto t = stiffness_from_transmission(w_peak, b.t_ratio[peak], Z);
   const auto r = stiffness_from_reflection(w_peak, b.r_ratio[peak], Z);
   if (std::isfinite(t.K)) {
-    m.push_back(metric("K_T_at_peak" + suffix, t.K, "Pa/m"));
-    m.push_back(metric("K_T_at_peak_sensitivity" + suffix, t.sensitivity, "1"));
+    m.push_back(metric("K_T_at_peak", t.K, "Pa/m"));
+    m.push_back(metric("K_T_at_peak_sensitivity", t.sensitivity, "1"));
   }
   if (std::isfinite(r.K)) {
-    m.push_back(metric("K_R_at_peak" + suffix, r.K, "Pa/m"));
-    m.push_back(metric("K_R_at_peak_sensitivity" + suffix, r.sensitivity, "1"));
+    m.push_back(metric("K_R_at_peak", r.K, "Pa/m"));
+    m.push_back(metric("K_R_at_peak_sensitivity", r.sensitivity, "1"));
   }
 }
 
@@ -196,7 +195,7 @@ json analyse(const JointWaves& w, const AnalysisParams& p) {
   json metrics = json::array();
   add_basis_metrics(metrics, c, peak, "");
   add_basis_metrics(metrics, s, peak, "_input_section");
-  add_peak_inversions(metrics, c, peak, w_peak, Z, "");
+  add_peak_inversions(metrics, c, peak, w_peak, Z);  // the corrected basis
   for (const auto& [name, value, unit] :
        {std::tuple{"band_f_lo", band.f_lo, "Hz"}, std::tuple{"band_f_hi", band.f_hi, "Hz"},
         std::tuple{"group_delay_peak_travel", delays["at_peak"]["measured_travel_time"].get<double>(), "s"},

@@ -89,11 +89,11 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
   const std::string motion = wave_motion(joint);
   if (wave_motion(reference) != motion)
     throw InputError("the reference traces carry another polarization than the joint run's");
-  const auto in = section_average(joint, p.input_section, motion.c_str());
-  const auto above = section_average(joint, p.transmitted_section, motion.c_str());
-  const auto below = section_average(joint, p.reflected_section, motion.c_str());
-  const auto ref_above = section_average(reference, p.transmitted_section, motion.c_str());
-  const auto ref_below = section_average(reference, p.reflected_section, motion.c_str());
+  const auto in = section_average(joint, p.input_section, motion);
+  const auto above = section_average(joint, p.transmitted_section, motion);
+  const auto below = section_average(joint, p.reflected_section, motion);
+  const auto ref_above = section_average(reference, p.transmitted_section, motion);
+  const auto ref_below = section_average(reference, p.reflected_section, motion);
   std::vector<double> scattered(below.size());
   for (std::size_t n = 0; n < below.size(); ++n) scattered[n] = below[n] - ref_below[n];
 

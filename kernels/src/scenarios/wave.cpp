@@ -203,13 +203,14 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
 }
 
 double wave_critical_timestep(const Model& m) {
-  Model halved = m;  // a copy: the check leaves the packing as it was built
-  auto& p = halved.particles;
-  for (auto i : halved.members("top")) {
-    p.inv_mass[i] *= 2.0;
-    p.inv_inertia[i] *= 2.0;
-  }
-  return critical_timestep(halved);
+  Model run = m;  // a copy: the check leaves the packing as it was built
+  // the wave runs' absorbing top, built as they build it; its dashpots do not
+  // enter the step's limit, only the halved masses do
+  BoundaryCondition top;
+  top.group = "top";
+  top.absorbing = Absorbing{1, 1.0, 1.0, 1.0};
+  build_boundaries(run, {top});
+  return critical_timestep(run);
 }
 
 }  // namespace bpm
