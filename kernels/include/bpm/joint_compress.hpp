@@ -63,12 +63,16 @@ struct CompressionPoint {
 };
 
 // The incremental probe of one relaxed state: the gauge length at
-// stress + dsigma and stress - dsigma, at the probe ratio and at half of it.
+// stress + dsigma and stress - dsigma, at the probe ratio and at half of it;
+// and the gauge's shear offset under a shear stress of +dsigma and -dsigma on
+// the top, with the sides released in x (shear_sides.hpp).
 struct ProbePoint {
   double stress = 0.0, delta = 0.0;             // Pa
   double gauge_plus = 0.0, gauge_minus = 0.0;   // m, at probe_ratio
   double gauge_plus_half = 0.0, gauge_minus_half = 0.0;  // m, at probe_ratio / 2
-  long steps = 0;
+  double shear_plus = 0.0, shear_minus = 0.0;   // m, gauge_shear at probe_ratio
+  double shear_plus_half = 0.0, shear_minus_half = 0.0;  // m, at probe_ratio / 2
+  long steps = 0, shear_steps = 0;
   std::size_t balls = 0;  // in the probed block (probe_block)
 };
 
@@ -91,6 +95,12 @@ std::vector<BoundaryCondition> compression_boundaries(const Model& m, double str
 double load_per_ball(const Model& m, double stress);
 // m: upper gauge band's mean height minus the lower's; 0 without a gauge.
 double gauge_length(const Model& m);
+// m: upper gauge band's mean x minus the lower's; 0 without a gauge.
+double gauge_shear(const Model& m);
+// The shear probe's loading: compression_boundaries with the sides held in y
+// and loaded by their x reactions at the model's state, and `shear` (Pa)
+// along +x on the top strip.
+BoundarySet shear_probe_boundaries(Model& m, double stress, double shear);
 // m, the mean centre height of `balls`.
 double mean_y(const Model& m, const std::vector<std::uint32_t>& balls);
 

@@ -4,11 +4,14 @@
 //
 // Boundaries, the same in the transition and in the injection (one boundary
 // set, so the absorbing strip's density is halved once):
-//   bottom  held in x and rotation; vy prescribed: zero, then the Ricker
-//           pulse (Eq. 10 amplitude) once the model is quiet;
+//   bottom  P: held in x and rotation; vy prescribed: zero, then the Ricker
+//           pulse (Eq. 10 amplitude) once the model is quiet.
+//           S: held in y and rotation, the pulse on vx;
 //   top     the static stress as ball forces (Eq. 7, bf_depth) plus the
 //           Lysmer-Kuhlemeyer dashpots (c_p, c_s of the BPM);
-//   sides   held in x.
+//   sides   P: held in x. S: held in y, and loaded in x by the reactions
+//           they had when held in x (shear_sides.hpp): a plane S wave has
+//           no vertical motion, and moves the sides along x.
 //
 // Transition (Sect. 2.8). compress_normal leaves the state at static
 // equilibrium (mean force ratio below its limit) with physical masses and
@@ -31,6 +34,7 @@
 #include "bpm/io.hpp"
 #include "bpm/model.hpp"
 #include "bpm/stepper.hpp"
+#include "bpm/wave.hpp"
 
 namespace bpm {
 
@@ -67,6 +71,7 @@ struct JointInjectParams {
   int record_every;
   double snapshot_half_band;     // m, balls within it of the joint line go into snapshots
   TransitionSettings transition;
+  Polarization polarization = Polarization::P;  // key "polarization", "P" when absent
   static JointInjectParams from_json(const json& j);  // keys of dynamic-inject "joint" mode
 };
 
@@ -75,10 +80,15 @@ struct JointInjectParams {
 // without these groups (the intact reference) throws.
 double joint_line_height(const Model& m);
 
-// The boundary set above; the bottom's vy is `*gate`-shifted Ricker:
-// 0 while *gate is infinite, R(t - *gate) after.
+// The boundary conditions above (joint_boundaries.cpp); the bottom's driven
+// velocity is `*gate`-shifted Ricker: 0 while *gate is infinite, R(t - *gate)
+// after. S is refused without shear springs or a shear dashpot (wave.hpp).
 std::vector<BoundaryCondition> joint_wave_boundaries(const Model& m, const JointInjectParams& p,
                                                      std::shared_ptr<double> gate);
+// The boundary set of a run: the conditions built on `m` (halving the top
+// strip's density), for S with the sides' x reactions as loads.
+BoundarySet build_joint_wave_boundaries(Model& m, const JointInjectParams& p,
+                                        std::shared_ptr<double> gate);
 
 struct ProbePositions {
   std::vector<double> heights;                  // requested, m above the bottom

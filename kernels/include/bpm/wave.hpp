@@ -23,6 +23,11 @@ struct Ricker {
 
 // Motion of the injected plane wave: along its travel (y) or across it (x).
 enum class Polarization { P, S };
+// Key "polarization": "P" (also when absent) or "S"; anything else is refused.
+Polarization polarization_from_json(const json& j);
+// An S wave needs shear springs to travel and a shear dashpot to leave the
+// top: refused (InputError naming 'polarization' or 'absorb_cs_m_s') otherwise.
+void check_shear_wave(const Model& m, double absorb_cs);
 
 struct WaveTestParams {
   double frequency, amplitude, shift_periods;  // Hz, m/s, 1

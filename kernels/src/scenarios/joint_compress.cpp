@@ -74,6 +74,16 @@ double gauge_length(const Model& m) {
   return mean_y(m, m.members("gauge_upper")) - mean_y(m, m.members("gauge_lower"));
 }
 
+double gauge_shear(const Model& m) {
+  if (!m.groups.has("gauge_upper") || !m.groups.has("gauge_lower")) return 0.0;
+  auto mean_x = [&](const std::vector<std::uint32_t>& balls) {
+    double s = 0.0;
+    for (auto i : balls) s += m.particles.x[i];
+    return s / static_cast<double>(balls.size());
+  };
+  return mean_x(m.members("gauge_upper")) - mean_x(m.members("gauge_lower"));
+}
+
 // the scale of the equilibrium measure under load (RelaxSettings::reference_force)
 double load_per_ball(const Model& m, double stress) {
   return stress * 2.0 * m.mean_radius() * kThickness;

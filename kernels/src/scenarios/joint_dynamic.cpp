@@ -37,7 +37,7 @@ JointInjectParams JointInjectParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stress_Pa", "frequency_Hz", "amplitude_m_s", "shift_periods",
                           "dt_s", "duration_s", "input_height_m", "reflected_offset_m",
                           "top_offset_m", "probes_per_section", "absorb_cp_m_s", "absorb_cs_m_s",
-                          "record_every", "snapshot_half_band_m", "transition"},
+                          "record_every", "snapshot_half_band_m", "transition", "polarization"},
                       "dynamic-inject (joint mode)");
   JointInjectParams p;
   p.stress = require_positive(j, "stress_Pa", 1e10);
@@ -46,6 +46,7 @@ JointInjectParams JointInjectParams::from_json(const json& j) {
   p.reflected_offset = require_positive(j, "reflected_offset_m", 100.0);
   p.top_offset = require_number(j, "top_offset_m", 0.0, 100.0);
   p.snapshot_half_band = require_number(j, "snapshot_half_band_m", 0.0, 100.0);
+  p.polarization = polarization_from_json(j);
   if (!j.contains("transition") || !j.at("transition").is_object())
     throw InputError("missing parameter object 'transition'");
   p.transition = TransitionSettings::from_json(j.at("transition"));
@@ -61,25 +62,6 @@ double joint_line_height(const Model& m) {
   for (auto i : up) lowest_up = std::min(lowest_up, p.y[i]);
   for (auto i : lo) highest_lo = std::max(highest_lo, p.y[i]);
   return 0.5 * (lowest_up + highest_lo) - bounding_box(p).ymin;
-}
-
-std::vector<BoundaryCondition> joint_wave_boundaries(const Model& m, const JointInjectParams& p,
-                                                     std::shared_ptr<double> gate) {
-  const Box b = bounding_box(m.particles);
-  const double rho = m.meta.at("rho_continuum_kg_m3").get<double>();
-  const Ricker pulse{p.frequency, p.amplitude, p.shift_periods / p.frequency};
-  BoundaryCondition bottom, top, left, right;
-  bottom.group = "bottom";
-  bottom.fixed = kDofX | kDofRot;
-  bottom.velocity_y = [pulse, gate](double t) { return t >= *gate ? pulse(t - *gate) : 0.0; };
-  top.group = "top";
-  top.stress_y = -p.stress;  // the static load stays
-  top.bf_depth = strip_bf_depth(m, "top", b.width());
-  top.absorbing = Absorbing{1, rho, p.absorb_cp, p.absorb_cs};
-  left.group = "left";
-  right.group = "right";
-  left.fixed = right.fixed = kDofX;
-  return {bottom, top, left, right};
 }
 
 double rms_velocity(const Particles& p) {
@@ -180,7 +162,7 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   q.restore_physical_inertia();
   for (auto* v : {&q.vx, &q.vy, &q.omega}) std::fill(v->begin(), v->end(), 0.0);
   auto gate = std::make_shared<double>(kInf);
-  auto boundaries = build_boundaries(m, joint_wave_boundaries(m, p, gate));  // halves the top
+  auto boundaries = build_joint_wave_boundaries(m, p, gate);  // halves the top
   const std::vector<double> inv_mass = q.inv_mass, inv_inertia = q.inv_inertia;
   const double s0 = p.transition.mass_scale_start;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -224,7 +206,8 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
                         {"own_probe_height_m", own}});
     balls.push_back(row);
   }
-  t.names.push_back("input_vy");
+  const bool shear = p.polarization == Polarization::S;
+  t.names.push_back(shear ? "input_vx" : "input_vy");
   const Ricker input{p.frequency, p.amplitude, p.shift_periods / p.frequency};
   t.dt = p.dt * p.record_every;
   t.t0 = 0.5 * p.dt;
@@ -232,6 +215,7 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
             {"amplitude_m_s", p.amplitude}, {"shift_s", input.shift}, {"stress_Pa", p.stress},
             {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()},
             {"probe_match_max_m", worst_match}, {"transition", out.transition.to_json()}};
+  if (shear) t.meta["polarization"] = "S";  // P traces keep their bytes
   try {
     t.meta["joint_height_m"] = joint_line_height(m);
   } catch (const std::exception&) {  // the intact reference has no joint groups

@@ -1,5 +1,7 @@
-// The incremental probe of a relaxed state: K_inc at the state
-// (docs/joint_static.md#incremental-stiffness-k_inc).
+// The incremental probes of a relaxed state: K_inc at the state
+// (docs/joint_static.md#incremental-stiffness-k_inc), and its shear
+// counterpart K_s,inc, with the sides released in x
+// (docs/joint_shear.md#the-static-shear-probe).
 //
 // The probe reads only the gauge across the joint, so it runs on the part of
 // the specimen above a cut probe_depth below the joint plane: the balls above
@@ -19,21 +21,25 @@
 #include <cmath>
 
 #include "bpm/joint_compress.hpp"
+#include "bpm/shear_sides.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
 
 namespace {
 
-RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio, double stress) {
+RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio,
+                     const std::string& what) {
   settings.ratio = ratio;
-  const auto r = relax(stepper, settings, "probe " + std::to_string(stress / 1e6) + " MPa");
+  const auto r = relax(stepper, settings, "probe " + what);
   if (!r.converged)
-    throw SimulationError("incremental probe at " + std::to_string(stress / 1e6) +
-                          " MPa did not reach the force ratio " + std::to_string(ratio) + " in " +
+    throw SimulationError("incremental probe " + what + " did not reach the force ratio " +
+                          std::to_string(ratio) + " in " +
                           std::to_string(r.steps) + " steps (" + std::to_string(r.ratio) + ")");
   return r;
 }
+
+std::string mpa(double stress) { return std::to_string(stress / 1e6) + " MPa"; }
 
 }  // namespace
 
@@ -70,12 +76,37 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
     double* gauge[2] = {sign > 0 ? &out.gauge_plus : &out.gauge_minus,
                         sign > 0 ? &out.gauge_plus_half : &out.gauge_minus_half};
     for (int half = 0; half < 2; ++half) {  // the probe ratio, then half of it
-      out.steps += relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio, s).steps;
+      out.steps += relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio,
+                            "at " + mpa(s)).steps;
       *gauge[half] = gauge_length(probe);
+    }
+  }
+  for (const double sign : {1.0, -1.0}) {  // shear, from the same relaxed block
+    Model probe = block;
+    const std::string what = "in shear " + mpa(sign * p.probe_stress) + " at " + mpa(stress);
+    Stepper stepper(probe, static_step_settings(p.relax.damping),
+                    shear_probe_boundaries(probe, stress, sign * p.probe_stress));
+    double* shear[2] = {sign > 0 ? &out.shear_plus : &out.shear_minus,
+                        sign > 0 ? &out.shear_plus_half : &out.shear_minus_half};
+    for (int half = 0; half < 2; ++half) {
+      out.shear_steps +=
+          relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio, what).steps;
+      *shear[half] = gauge_shear(probe);
     }
   }
   out.balls = block.particles.size();
   return out;
+}
+
+BoundarySet shear_probe_boundaries(Model& m, double stress, double shear) {
+  const auto held = compression_boundaries(m, stress);
+  const auto reaction = held_reactions_x(m, held);
+  auto released = sides_held_in_y(held);
+  for (auto& c : released)
+    if (c.group == "top") c.stress_x = shear;
+  BoundarySet set = build_boundaries(m, released);
+  load_free_balls_x(set, reaction);
+  return set;
 }
 
 }  // namespace bpm

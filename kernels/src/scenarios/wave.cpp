@@ -21,13 +21,16 @@ WaveTestParams WaveTestParams::from_json(const json& j) {
   WaveTestParams w;
   read_wave_run_keys(j, w);
   w.sections = require_number_list(j, "sections_m", 0.0, 100.0);
-  if (j.contains("polarization")) {
-    const std::string pol = require_string(j, "polarization");
-    if (pol != "P" && pol != "S")
-      throw InputError("parameter 'polarization' = \"" + pol + "\" is not one of P, S");
-    w.polarization = pol == "S" ? Polarization::S : Polarization::P;
-  }
+  w.polarization = polarization_from_json(j);
   return w;
+}
+
+Polarization polarization_from_json(const json& j) {
+  if (!j.contains("polarization")) return Polarization::P;
+  const std::string pol = require_string(j, "polarization");
+  if (pol != "P" && pol != "S")
+    throw InputError("parameter 'polarization' = \"" + pol + "\" is not one of P, S");
+  return pol == "S" ? Polarization::S : Polarization::P;
 }
 
 Probes choose_probes(const Model& m, const std::vector<double>& heights, int per_section) {
@@ -55,23 +58,18 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
   return pr;
 }
 
-namespace {
-
-// An S wave needs shear springs to travel and a shear dashpot to leave.
-void check_shear_wave(const Model& m, const WaveTestParams& w) {
+void check_shear_wave(const Model& m, double absorb_cs) {
   if (law_stiffness(m.laws.at(0), m.mean_radius()).shear <= 0.0)
     throw InputError("parameter 'polarization' = \"S\" needs shear stiffness, but the rock's "
                      "ks_N_per_m is 0: a packing without shear springs carries no S wave (use \"P\")");
-  if (w.absorb_cs <= 0.0)
+  if (absorb_cs <= 0.0)
     throw InputError("parameter 'absorb_cs_m_s' = 0 leaves out the top's shear dashpot, which "
                      "'polarization' = \"S\" needs: set it to the packing's c_s (> 0)");
 }
 
-}  // namespace
-
 std::vector<BoundaryCondition> wave_test_boundaries(const Model& m, const WaveTestParams& w) {
   const bool shear = w.polarization == Polarization::S;
-  if (shear) check_shear_wave(m, w);
+  if (shear) check_shear_wave(m, w.absorb_cs);
   const Box b = bounding_box(m.particles);
   const double rho = m.meta.at("rho_continuum_kg_m3").get<double>();
   const Ricker pulse{w.frequency, w.amplitude, w.shift_periods / w.frequency};
