@@ -41,6 +41,7 @@ include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint_series.smk"  # the frequency series' runs (joint.smk's summary reads them)
 include: "pipeline/rules/joint_figures.smk"
 include: "pipeline/rules/joint_energy.smk"
+include: "pipeline/rules/joint_shear.smk"  # S waves across the joint; before database.smk
 include: "pipeline/rules/verification.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/database.smk"
 include: "pipeline/rules/figures.smk"
@@ -55,5 +56,6 @@ rule all:
         speed_estimator_outputs(),  # c_p by six travel-time estimators (speed_estimators.smk)
         rock_outputs(),  # Fig. 4 (uniaxial), when a kind bpm packing is enabled
         joint_outputs(),  # Figs. 16-21: waves across the compressed joint (joint.smk)
+        joint_shear_outputs(),  # Figs. 2b, 22: S waves across the joint (joint_shear.smk)
         verification_outputs(),  # absorbing top and linear-interface DDT (verification.smk)
         f"{RESULTS}/report.md",  # every figure and headline number beside the paper's (report.smk)

@@ -142,6 +142,8 @@ joint:
   pad_factor: 8
   f_max_Hz: 60000
   band_fraction: 0.1
+  # S waves at every wave stress: K_s beside the static shear probe (docs/joint_shear.md)
+  shear_waves: {enabled: true}
 
 # Absorbing top and DDT on linear interfaces of known K (pipeline/rules/verification.smk):
 # narrow columns of the rectangular packing, about a minute on one core.

@@ -28,12 +28,14 @@ def joint_stress(stresses, label):
     return next(s for s in stresses if stress_label(s) == label)
 
 
-def joint_inject_static(config, label, frequency_Hz=None, stresses=None):
+def joint_inject_static(config, label, frequency_Hz=None, stresses=None, polarization="P"):
     """The config's share of a joint wave run's parameters (a Snakemake `params:`, so that a
     change to any of them re-runs the run); joint_inject_params adds what the inputs give.
-    The frequency series passes its own frequency and stresses."""
+    The frequency series passes its own frequency and stresses, the shear runs polarization
+    "S" (P runs leave the key out, so their parameters keep their bytes)."""
     j = config["joint"]
-    return {
+    shear = {"polarization": "S"} if polarization == "S" else {}
+    return shear | {
         "mode": "joint", "stress_Pa": joint_stress(stresses or j["stresses_Pa"], label),
         "frequency_Hz": frequency_Hz or j["frequency_Hz"], "amplitude_m_s": j["amplitude_m_s"],
         "shift_periods": j["shift_periods"], "dt_s": config["waves"]["dt_s"],
@@ -49,11 +51,13 @@ def joint_inject_static(config, label, frequency_Hz=None, stresses=None):
 
 def joint_inject_params(static, c_p, c_s):
     """dynamic-inject mode joint parameters: the static part plus the BPM's measured speeds,
-    which set the absorbing top and the duration (the pulse passes the top section once)."""
+    which set the absorbing top and the duration (the pulse passes the top section once, at
+    c_s for an S wave)."""
     p = {k: v for k, v in static.items() if k not in ("duration_height_factor", "height_m")}
     f = static["frequency_Hz"]
+    c = c_s if static.get("polarization") == "S" else c_p
     p["duration_s"] = (2 * static["shift_periods"] / f
-                       + static["duration_height_factor"] * static["height_m"] / c_p)
+                       + static["duration_height_factor"] * static["height_m"] / c)
     p["absorb_cp_m_s"], p["absorb_cs_m_s"] = c_p, c_s
     return p
 
@@ -73,3 +77,8 @@ def joint_extract_static(config, frequency_Hz=None):
 
 def joint_extract_params(static, joint_height_m, c_p):
     return dict(static, joint_height_m=joint_height_m, c_p_m_s=c_p)
+
+
+def joint_shear_extract_params(static, joint_height_m, c_s):
+    """The S runs' extraction: the windows are timed at the measured c_s."""
+    return dict(static, joint_height_m=joint_height_m, c_s_m_s=c_s)

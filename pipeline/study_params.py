@@ -277,4 +277,5 @@ from timestep_check import check_wave_timestep  # noqa: E402
 # are re-exported so that the rules keep one module to ask, and stress_label serves here too.
 from joint_params import (joint_compress_params, joint_extract_params,  # noqa: E402,F401
                           joint_extract_static, joint_inject_params, joint_inject_static,
-                          joint_packing_params, joint_stress, stress_label)
+                          joint_packing_params, joint_shear_extract_params, joint_stress,
+                          stress_label)

@@ -47,11 +47,14 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& p
   if (a == b) throw bpm::InputError("parameter 'speed_sections' needs two different sections");
 
   std::vector<double> heights, probes, t_peak, t_xcorr, amp, ratio;
-  const auto reference = bpm::section_average(t, ref, "vy");
+  // the wave's motion: vy for a P wave, vx for an S wave (the traces' polarization)
+  const std::string motion = bpm::wave_motion(t);
+  const std::string c = motion == "vx" ? "c_s" : "c_p";  // the metrics' names
+  const auto reference = bpm::section_average(t, ref, motion);
   require_arrival(reference, ref, t, path);
   const auto ref_peak = bpm::find_peak(reference, t.t0, t.dt);
   for (std::size_t k = 0; k < n; ++k) {
-    const auto v = bpm::section_average(t, k, "vy");
+    const auto v = bpm::section_average(t, k, motion);
     require_arrival(v, k, t, path);
     const auto pk = bpm::find_peak(v, t.t0, t.dt);
     heights.push_back(bpm::section_height(t, k));
@@ -81,8 +84,8 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& p
           {"frequency_Hz", t.meta.value("frequency_Hz", 0.0)},
           {"mean_radius_m", t.meta.value("mean_radius_m", 0.0)},
           {"metrics",
-           {{{"name", "c_p_peak"}, {"value", c_peak}, {"unit", "m/s"}},
-            {{"name", "c_p_xcorr"}, {"value", c_xcorr}, {"unit", "m/s"}},
+           {{{"name", c + "_peak"}, {"value", c_peak}, {"unit", "m/s"}},
+            {{"name", c + "_xcorr"}, {"value", c_xcorr}, {"unit", "m/s"}},
             {{"name", "amplitude_loss_1_5"}, {"value", loss}, {"unit", "1"}}}}};
 }
 

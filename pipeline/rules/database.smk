@@ -6,6 +6,7 @@ def all_run_files(wildcards=None):
         runs += expand(f"{RESULTS}/{stage}/{{case}}/{{freq}}/run.json", case=CASES, freq=FREQS)
     runs += rock_run_files()  # uniaxial tests of the BPM (rock.smk)
     runs += joint_run_files()  # waves across the compressed joint (joint.smk)
+    runs += joint_shear_run_files()  # S waves across it (joint_shear.smk)
     runs += verification_run_files()  # absorbing top, linear interfaces (verification.smk)
     runs += speed_estimator_run_files()  # c_p by six estimators (speed_estimators.smk)
     return runs + resolution_run_files()  # summaries and calibration runs (resolution.smk)

@@ -979,3 +979,16 @@ properties:
         exclusiveMinimum: 0
         maximum: 0.99
         default: 0.1
+      shear_waves:
+        description: >
+          S waves across the joint at every wave stress (pipeline/rules/joint_shear.smk,
+          docs/joint_shear.md): K_s from the S runs beside the static shear probe's K_s,inc,
+          Figs. 2b and 22. The runs use the P series' states, frequency and windows.
+        type: object
+        additionalProperties: false
+        default: {enabled: true}
+        properties:
+          enabled:
+            description: Run the S waves across the joint.
+            type: boolean
+            default: true

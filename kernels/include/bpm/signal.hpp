@@ -13,6 +13,9 @@ namespace bpm {
 std::vector<double> section_average(const Traces& t, std::size_t section,
                                     const std::string& component);
 std::size_t section_count(const Traces& t);
+// The component a wave moves: "vx" for the traces of an S wave (meta
+// "polarization": "S"), else "vy".
+std::string wave_motion(const Traces& t);
 double section_height(const Traces& t, std::size_t section);
 // m, the mean height of the section's probe balls (meta "probe_height_m"), or
 // the section's own height in records that do not give it: the distance a

@@ -168,10 +168,10 @@ std::vector<double> phase_delay(const std::vector<double>& omega,
 }
 
 AnalysisParams AnalysisParams::from_json(const json& j) {
-  reject_unknown_keys(j, {"rho_kg_m3", "c_p_m_s", "band_fraction"}, "fit-ddt");
+  reject_unknown_keys(j, {"rho_kg_m3", "c_p_m_s", "c_s_m_s", "band_fraction"}, "fit-ddt");
   AnalysisParams p;
   p.rho = require_positive(j, "rho_kg_m3", 1e5);
-  p.c_p = require_positive(j, "c_p_m_s", 1e5);
+  p.c_p = require_wave_speed(j);
   p.band_fraction = require_number(j, "band_fraction", 1e-4, 0.99);
   return p;
 }

@@ -9,8 +9,8 @@ namespace bpm {
 
 JointWaveParams JointWaveParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "input_section", "reflected_section", "transmitted_section",
-                          "joint_height_m", "c_p_m_s", "window_pre_s", "window_length_s", "taper",
-                          "pad_factor", "f_max_Hz"},
+                          "joint_height_m", "c_p_m_s", "c_s_m_s", "window_pre_s",
+                          "window_length_s", "taper", "pad_factor", "f_max_Hz"},
                       "extract-waves (joint mode)");
   JointWaveParams p;
   p.input_section = static_cast<std::size_t>(require_integer(j, "input_section", 0, 1000));
@@ -22,7 +22,7 @@ JointWaveParams JointWaveParams::from_json(const json& j) {
     throw InputError("parameters 'input_section', 'reflected_section', 'transmitted_section' "
                      "must be three different sections");
   p.joint_height = require_positive(j, "joint_height_m", 100.0);
-  p.c_p = require_positive(j, "c_p_m_s", 1e5);
+  p.c_p = require_wave_speed(j);
   p.window_pre = require_positive(j, "window_pre_s", 1.0);
   p.window_length = require_positive(j, "window_length_s", 1.0);
   p.taper = require_number(j, "taper", 0.0, 1.0);
@@ -51,11 +51,6 @@ Window window_at(const Traces& t, double t_from, double length, const char* what
   w.first = static_cast<std::size_t>(s);
   w.t_start = t.t0 + t.dt * static_cast<double>(w.first);
   return w;
-}
-
-// "vx" for the traces of an S wave (meta "polarization": "S"), else "vy".
-std::string wave_motion(const Traces& t) {
-  return t.meta.value("polarization", std::string("P")) == "S" ? "vx" : "vy";
 }
 
 }  // namespace

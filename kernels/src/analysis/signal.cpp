@@ -7,6 +7,10 @@
 
 namespace bpm {
 
+std::string wave_motion(const Traces& t) {
+  return t.meta.value("polarization", std::string("P")) == "S" ? "vx" : "vy";
+}
+
 std::size_t section_count(const Traces& t) {
   if (!t.meta.contains("sections") || !t.meta["sections"].is_array())
     throw InputError("the trace file's metadata has no 'sections' list");
