@@ -21,6 +21,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stage_runner import param_hash, write_text_atomic  # noqa: E402
 import verification_params  # noqa: E402
 from report_joint import joint_rows  # noqa: E402
+from report_joint_shear import shear_rows  # noqa: E402
 from report_rows import at_most, near, row, text_row, within  # noqa: E402
 from report_speed_estimators import speed_estimator_section  # noqa: E402
 from resolution_tables import PAPER  # noqa: E402
@@ -28,6 +29,8 @@ from resolution_tables import PAPER  # noqa: E402
 # (file stem, caption). Figures the study did not make are listed as missing.
 FIGURES = [
     ("fig02_ddt_curves", "Fig. 2: DDT transmission and reflection coefficients at normal incidence"),
+    ("fig02b_ddt_p_and_s", "Fig. 2b: the DDT's P and S curves against frequency for the BPM joint's "
+     "measured K_n, K_s, Z_p and Z_s, with the S runs' measured ratios"),
     ("fig03_packing", "Fig. 3: the BPM packing, top and bottom, boundary strips coloured"),
     ("uniaxial", "Fig. 4a/b: uniaxial test of the BPM, stress-strain and tangent modulus"),
     ("fig06_joint_surface", "Fig. 6: the joint faces after the cut"),
@@ -55,6 +58,8 @@ FIGURES = [
      "and tangents, and the paper's 100–1,200 GPa/m"),
     ("fig21b_stiffness_frequency", "Fig. 21b: K_T/K_inc and K_R/K_inc against frequency, with "
      "wavelength / contact spacing"),
+    ("fig22_shear_stiffness", "Fig. 22: the joint's shear stiffness K_s (S waves, from T and R, and "
+     "the static shear probe) beside K_n, and K_s/K_n against stress"),
 ]
 
 # the paper's numbers, from its one table (pipeline/resolution_tables.py)
@@ -210,6 +215,10 @@ def build(results, config):
     out += table(rock_rows(pack, uni, runs))
     out += ["", "### The joint (Sect. 3–4)", ""]
     out += table(joint_rows(os.path.join(results, "joint", "summary", "summary.json"), comp, runs))
+    shear = shear_rows(os.path.join(results, "joint", "shear", "summary", "summary.json"))
+    if shear:
+        out += ["", "### Shear waves across the joint (beyond the paper; docs/joint_shear.md)", ""]
+        out += table(shear)
     out += ["", "### Verification (no paper needed; pipeline/rules/verification.smk)", ""]
     out += table(verification_rows(os.path.join(results, "verification", "summary",
                                                  "summary.json")))

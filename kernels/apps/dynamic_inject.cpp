@@ -16,9 +16,16 @@
 
 namespace {
 
+// Where the joint mode's settled states come from and go (SettledState).
+struct SettledFiles {
+  bool from_settled = false;        // --from-settled: the input states are settled ones
+  std::string joint, reference;     // --settled-state, --settled-reference-state: write them
+};
+
 bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
                          const std::string& reference_state, const std::string& traces,
-                         const std::string& reference_traces, const std::string& snapshots) {
+                         const std::string& reference_traces, const std::string& snapshots,
+                         const SettledFiles& settled) {
   if (reference_state.empty() || reference_traces.empty() || snapshots.empty())
     throw bpm::InputError(
         "mode \"joint\" needs --reference-state, --reference-traces and --snapshots");
@@ -34,10 +41,12 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
   const double t_joint = p.shift_periods / p.frequency + (hj - p.input_height) / p.absorb_cp;
   const std::vector<double> snap_times = {t_joint - 0.5 / p.frequency, t_joint,
                                           t_joint + 0.5 / p.frequency};
-  auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true);
+  auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true,
+                                         {settled.from_settled, settled.joint});
   std::vector<double> heights;
   for (const auto& s : joint_run.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
-  auto ref_run = bpm::run_joint_inject(intact, p, probes, heights, {}, true);
+  auto ref_run = bpm::run_joint_inject(intact, p, probes, heights, {}, true,
+                                       {settled.from_settled, settled.reference});
   ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
 
   bpm::save_traces(traces, joint_run.traces);
@@ -46,14 +55,15 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
                                          {"frequency_Hz", p.frequency},
                                          {"amplitude_m_s", p.amplitude},
                                          {"snapshots", joint_run.snapshots}});
-  const double n_steps = static_cast<double>(joint_run.steps + joint_run.transition.steps);
+  const auto& tj = joint_run.transition;
+  const auto& tr = ref_run.transition;
+  // the steps this run took: a reused transition's were taken by another run
+  const double n_steps = static_cast<double>(joint_run.steps + (tj.reused ? 0 : tj.steps));
   const double ns = 1e9 * joint_run.wall_time_s /
                     (n_steps * static_cast<double>(jointed.particles.size()));
   auto metric = [](const char* name, double v, const char* unit) {
     return bpm::json{{"name", name}, {"value", v}, {"unit", unit}};
   };
-  const auto& tj = joint_run.transition;
-  const auto& tr = ref_run.transition;
   return {
       {"stress_Pa", p.stress},
       {"joint_height_m", hj},
@@ -93,6 +103,14 @@ int main(int argc, char** argv) {
                  "joint mode: trace file of the intact reference run to write (BPMTRACE)");
   app.add_option("--snapshots", snapshots,
                  "joint mode: ball velocity snapshots near the joint to write (JSON)");
+  SettledFiles settled;
+  app.add_option("--settled-state", settled.joint,
+                 "joint mode: write the jointed state as settled by the transition (BPMSTATE)");
+  app.add_option("--settled-reference-state", settled.reference,
+                 "joint mode: write the intact state as settled by the transition (BPMSTATE)");
+  app.add_flag("--from-settled", settled.from_settled,
+               "joint mode: --state and --reference-state are settled states written by a run "
+               "of the same stress: start the pulse at once, with no transition");
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
     if (j.contains("mode")) {
@@ -101,7 +119,8 @@ int main(int argc, char** argv) {
         throw bpm::InputError("parameter 'mode' = \"" + mode +
                               "\" is not joint (leave 'mode' out for the wave test)");
       bpm::write_json_atomically(
-          summary, run_joint_mode(j, state, reference_state, traces, reference_traces, snapshots));
+          summary, run_joint_mode(j, state, reference_state, traces, reference_traces, snapshots,
+                                  settled));
       return;
     }
     const auto w = bpm::WaveTestParams::from_json(j);

@@ -8,7 +8,9 @@
 #                   intact (states/intact/, the wave runs' reference);
 #   joint_inject    per wave stress: static -> dynamic transition and the 15 kHz Ricker pulse,
 #                   on the jointed state and on the intact state at the same stress
-#                   (dynamic-inject mode joint);
+#                   (dynamic-inject mode joint); it keeps both states as the transition left
+#                   them, from which the frequency series and the S runs start
+#                   (docs/joint_shear.md#one-transition-per-state);
 #   joint_extract   extract-waves mode joint (input, reflected, transmitted, spectra);
 #   joint_fit       fit-ddt (K_T, K_R, T, R, energy balance, group delay);
 #   joint_summary   the per-stress table with the static tangent stiffness and the checks of
@@ -155,6 +157,9 @@ rule joint_inject:
         traces=f"{JOINT_DIR}/inject/{{jstress}}/traces.bin",
         reference=f"{JOINT_DIR}/inject/{{jstress}}/reference.bin",
         snapshots=f"{JOINT_DIR}/inject/{{jstress}}/snapshots.json",
+        # the states as the transition left them, for the frequency series and the S runs
+        settled=f"{JOINT_DIR}/inject/{{jstress}}/settled.bin",
+        settled_reference=f"{JOINT_DIR}/inject/{{jstress}}/settled_reference.bin",
         summary=f"{JOINT_DIR}/inject/{{jstress}}/summary.json",
         params=f"{JOINT_DIR}/inject/{{jstress}}/params.json",
         run=f"{JOINT_DIR}/inject/{{jstress}}/run.json",
@@ -179,7 +184,9 @@ rule joint_inject:
             metrics_json=output.summary, repo_dir=REPO, threads=threads,
             args=["--state", input.state, "--reference-state", input.reference,
                   "--traces", output.traces, "--reference-traces", output.reference,
-                  "--snapshots", output.snapshots, "--summary", output.summary])
+                  "--snapshots", output.snapshots, "--summary", output.summary,
+                  "--settled-state", output.settled,
+                  "--settled-reference-state", output.settled_reference])
 
 
 rule joint_extract:

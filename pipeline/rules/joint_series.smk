@@ -1,13 +1,14 @@
 # The frequency series (Fig. 21b): the joint wave chain (inject, extract, fit) at the series'
-# frequencies other than the main one, at the series' stresses, from the same saved states as
-# the six-stress series (joint.smk defines SERIES, SERIES_RUNS and SERIES_DIR, and its summary
-# reads these runs). Included after joint.smk.
+# frequencies other than the main one, at the series' stresses, from the states the six-stress
+# series' transition settled (joint.smk defines SERIES, SERIES_RUNS and SERIES_DIR, and its
+# summary reads these runs). Included after joint.smk.
 
 rule joint_series_inject:
     input:
         exe=os.path.join(BIN, "dynamic-inject"),
-        state=f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin",
-        reference=f"{JOINT_DIR}/compress/states/intact/{{jstress}}MPa.bin",
+        # the main series' settled states: the transition is the same (docs/joint_shear.md)
+        state=f"{JOINT_DIR}/inject/{{jstress}}/settled.bin",
+        reference=f"{JOINT_DIR}/inject/{{jstress}}/settled_reference.bin",
         speeds=joint_speeds_input,
     output:
         traces=f"{SERIES_DIR}/inject/{{jstress}}/{{sfreq}}/traces.bin",
@@ -35,7 +36,8 @@ rule joint_series_inject:
             log_path=log[0], metrics_json=output.summary, repo_dir=REPO, threads=threads,
             args=["--state", input.state, "--reference-state", input.reference,
                   "--traces", output.traces, "--reference-traces", output.reference,
-                  "--snapshots", output.snapshots, "--summary", output.summary])
+                  "--snapshots", output.snapshots, "--summary", output.summary,
+                  "--from-settled"])
 
 
 rule joint_series_extract:

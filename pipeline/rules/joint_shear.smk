@@ -1,5 +1,5 @@
-# S waves across the compressed joint (docs/joint_shear.md): at every wave stress, from the same
-# saved states as the P series,
+# S waves across the compressed joint (docs/joint_shear.md): at every wave stress, from the states
+# the P series' transition settled,
 #   joint_shear_inject   dynamic-inject mode joint with polarization S: the Ricker on the bottom
 #                        platen's vx, sides held in y and loaded by their x reactions, the
 #                        top's shear dashpot; the jointed and the intact state;
@@ -39,8 +39,9 @@ def measured_c_s(path):
 rule joint_shear_inject:
     input:
         exe=os.path.join(BIN, "dynamic-inject"),
-        state=f"{JOINT_DIR}/compress/states/{{jstress}}MPa.bin",
-        reference=f"{JOINT_DIR}/compress/states/intact/{{jstress}}MPa.bin",
+        # the main series' settled states: the transition is the same (docs/joint_shear.md)
+        state=f"{JOINT_DIR}/inject/{{jstress}}/settled.bin",
+        reference=f"{JOINT_DIR}/inject/{{jstress}}/settled_reference.bin",
         speeds=joint_speeds_input,
     output:
         traces=f"{SHEAR_DIR}/inject/{{jstress}}/traces.bin",
@@ -67,7 +68,8 @@ rule joint_shear_inject:
             log_path=log[0], metrics_json=output.summary, repo_dir=REPO, threads=threads,
             args=["--state", input.state, "--reference-state", input.reference,
                   "--traces", output.traces, "--reference-traces", output.reference,
-                  "--snapshots", output.snapshots, "--summary", output.summary])
+                  "--snapshots", output.snapshots, "--summary", output.summary,
+                  "--from-settled"])
 
 
 rule joint_shear_speed:

@@ -39,7 +39,7 @@ def report_figures():
     if ROCK_CASES:
         figures.append(f"{RESULTS}/figures/fig03_packing.png")
     return (figures + resolution_outputs() + speed_estimator_outputs() + rock_outputs()
-            + joint_outputs())
+            + joint_outputs() + joint_shear_outputs())
 
 
 rule report:
@@ -47,7 +47,8 @@ rule report:
         script=os.path.join(REPO, "pipeline/report.py"),
         # the modules it imports: a change to one re-writes the report
         modules=[os.path.join(REPO, f"pipeline/{m}.py")
-                 for m in ("report_rows", "report_joint", "joint_summary", "verification_params",
+                 for m in ("report_rows", "report_joint", "report_joint_shear", "joint_summary",
+                           "joint_shear_summary", "verification_params",
                            "report_speed_estimators", "resolution_tables",
                            "resolution_summary")],
         db=f"{RESULTS}/results.sqlite",

@@ -113,6 +113,16 @@ def test_quick_pipeline_with_real_executables(tmp_path):
     joint = yaml.safe_load(QUICK.read_text())["joint"]
     fits = con.execute("SELECT COUNT(*) FROM runs WHERE stage = 'joint_ddt'").fetchone()[0]
     assert fits == len(joint["stresses_Pa"])
+    # and the S waves across it (joint_shear.smk): one K_s per wave stress, beside the probe's
+    shear_dir = tmp_path / "results" / "quick" / "joint" / "shear"
+    shear = json.loads((shear_dir / "summary" / "summary.json").read_text())
+    assert [r["stress_Pa"] for r in shear["rows"]] == joint["stresses_Pa"]
+    for r in shear["rows"]:
+        assert r["K_s_T_Pa_per_m"] > 0 and r["K_s_inc_Pa_per_m"] > 0, r
+        # the fit's shear impedance is rho times the c_s measured on that stress's intact run
+        rho = json.loads((shear_dir / "inject" / r["label"] / "summary.json").read_text())[
+            "rho_continuum_kg_m3"]
+        assert r["Z_s_Pa_s_per_m"] == pytest.approx(rho * r["c_s_m_s"], rel=1e-12)
     # the verification stage: absorbing top and the DDT on linear interfaces pass
     summary = json.loads((tmp_path / "results" / "quick" / "verification" / "summary" /
                           "summary.json").read_text())
@@ -124,7 +134,7 @@ def test_quick_pipeline_with_real_executables(tmp_path):
     # A joint parameter re-runs only the joint stages from the one it feeds on, and what
     # reads the database: nothing of the packings, the resolution study or the verification.
     after_db = {"all", "database", "report", "figure_wave_speed_vs_frequency", "figure_joint",
-                "figure_joint_static", "figure_joint_sections"}
+                "figure_joint_static", "figure_joint_sections", "figure_joint_shear"}
     n = len(joint["stresses_Pa"])
     chain = ["joint_compress", "joint_inject", "joint_extract", "joint_fit"]
     for change, first in (({"cut": {"d_ki": 0.02}}, "joint_compress"),
@@ -142,6 +152,13 @@ def test_quick_pipeline_with_real_executables(tmp_path):
         for rule in chain[max(1, chain.index(first)):]:
             expected[rule.replace("joint_", "joint_series_")] = m
         expected["joint_summary"] = 1
+        # the S runs (joint_shear.smk) follow the P chain from the same states; their c_s
+        # comes from their own intact run
+        for rule in chain[max(1, chain.index(first)):]:
+            expected[rule.replace("joint_", "joint_shear_")] = n
+        if chain.index(first) <= chain.index("joint_inject"):
+            expected["joint_shear_speed"] = n
+        expected["joint_shear_summary"] = 1
         if chain.index(first) <= chain.index("joint_inject"):
             expected["joint_energy"] = 1  # the energy budget reads the wave records
         assert {k: v for k, v in plan.items() if k not in after_db} == expected, (change, plan)

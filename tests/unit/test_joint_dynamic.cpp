@@ -14,6 +14,7 @@
 #include "bpm/joint_waves.hpp"
 #include "bpm/signal.hpp"
 #include "bpm/wave.hpp"
+#include "io_test_helpers.hpp"
 #include "physics_helpers.hpp"
 
 namespace {
@@ -42,6 +43,21 @@ bpm::JointInjectParams inject_params() {
   return bpm::JointInjectParams::from_json(j);
 }
 
+void cut(bpm::Model& rock) {
+  const bpm::json jp = {{"height_fraction", 0.5}, {"band_half_width_m", 0.6e-3},
+                        {"wall_gap_m", 1.33e-3}, {"deletion", "nearer"}, {"d_ki", 0.01},
+                        {"d_kf", 1.0}, {"d_radius", 0.1}, {"friction", 0.5}};
+  bpm::cut_joint(rock, bpm::JointParams::from_json(jp, rock));
+}
+
+// The jointed small rock compressed to the runs' stress.
+bpm::Model compressed_joint() {
+  auto rock = small_rock();
+  cut(rock);
+  bpm::compress_normal(rock, compression(inject_params().stress));
+  return rock;
+}
+
 struct Runs {
   bpm::JointInjectResult joint, reference;
   double joint_height;
@@ -52,10 +68,7 @@ const Runs& runs() {
   static const Runs r = [] {
     auto rock = small_rock();
     auto intact = rock;
-    const bpm::json jp = {{"height_fraction", 0.5}, {"band_half_width_m", 0.6e-3},
-                          {"wall_gap_m", 1.33e-3}, {"deletion", "nearer"}, {"d_ki", 0.01},
-                          {"d_kf", 1.0}, {"d_radius", 0.1}, {"friction", 0.5}};
-    bpm::cut_joint(rock, bpm::JointParams::from_json(jp, rock));
+    cut(rock);
     const auto p = inject_params();
     bpm::compress_normal(rock, compression(p.stress));
     bpm::compress_normal(intact, compression(p.stress));
@@ -142,4 +155,64 @@ TEST(JointDynamic, ARestlessModelIsRefused) {
 TEST(JointDynamic, ParametersAreChecked) {
   auto j = bpm::json{{"mode", "joint"}};
   EXPECT_THROW(bpm::JointInjectParams::from_json(j), bpm::InputError);
+}
+
+// A run from a settled state (docs/joint_shear.md#one-transition-per-state)
+// records what the run that settled it recorded: the same model, boundaries
+// and steps, with only the contact list rebuilt, so the force sums run in
+// another order. The rock's frictional contacts and bonds amplify that
+// round-off: measured, the traces part from 1e-16 of the amplitude at step 50
+// to 4e-8 over the 600 steps, in the intact rock as in the jointed one.
+// Allowed: 1e-6 of the amplitude, 100 times below the 1e-4 to which the report
+// gives T and R.
+TEST(JointDynamic, ARunFromTheSettledStateRecordsTheSameWave) {
+  auto rock = compressed_joint();
+  const auto p = inject_params();
+  const auto probes = bpm::joint_probe_positions(rock, p);
+  io_test::TempDir dir;
+  auto first = rock;
+  const auto a = bpm::run_joint_inject(first, p, probes, {}, {}, false, {false, dir / "s.bin"});
+  auto settled = bpm::load_state(dir / "s.bin");
+  const auto b = bpm::run_joint_inject(settled, p, probes, {}, {}, false, {true, ""});
+  EXPECT_TRUE(b.transition.reused);
+  EXPECT_EQ(b.transition.steps, a.transition.steps);
+  EXPECT_EQ(b.transition.rms_velocity, a.transition.rms_velocity);
+  ASSERT_EQ(a.traces.data.size(), b.traces.data.size());
+  double worst = 0.0;
+  for (std::size_t c = 0; c < a.traces.data.size(); ++c)
+    worst = std::max(worst, bpm::test::max_abs_difference(a.traces.data[c], b.traces.data[c]));
+  EXPECT_LT(worst, 1e-6 * p.amplitude);
+  // a state that did not come from a transition is refused
+  EXPECT_THROW(bpm::run_joint_inject(rock, p, probes, {}, {}, false, {true, ""}), bpm::InputError);
+}
+
+// The S run across the joint: the platen drives vx, the sides are free in x
+// (docs/joint_shear.md#the-sides), so the input section moves along x with
+// the pulse, which reaches the top section later, weaker across the joint
+// than through the intact rock, and slower than the P pulse: in an isotropic
+// 2D solid with lambda >= 0, c_s / c_p = sqrt(mu / (lambda + 2 mu)) < 0.71
+// (the hexagonal lattice's long-wave value at ks = 0.4 kn is 0.64).
+TEST(JointDynamic, AnSWaveCrossesTheJointAlongX) {
+  auto rock = compressed_joint();
+  auto intact = small_rock();
+  bpm::compress_normal(intact, compression(inject_params().stress));
+  bpm::JointInjectParams p = inject_params();
+  p.polarization = bpm::Polarization::S;
+  p.duration = 40e-6;
+  const auto probes = bpm::joint_probe_positions(rock, p);
+  const auto joint = bpm::run_joint_inject(rock, p, probes, {}, {}, false).traces;
+  const auto ref = bpm::run_joint_inject(intact, p, probes, {}, {}, false).traces;
+  EXPECT_EQ(joint.meta.value("polarization", ""), "S");
+  EXPECT_EQ(joint.names.back(), "input_vx");
+  auto peak = [](const bpm::Traces& t, std::size_t k, const char* c) {
+    return bpm::find_peak(bpm::section_average(t, k, c), t.t0, t.dt);
+  };
+  const auto in = peak(ref, 0, "vx"), top = peak(ref, 2, "vx");
+  EXPECT_NEAR(in.amplitude, p.amplitude, 0.3 * p.amplitude);  // as for P, above
+  EXPECT_LT(peak(joint, 2, "vx").amplitude, top.amplitude);
+  // speeds between the same probe sections, P from the shared runs' reference
+  const auto& pt = runs().reference.traces;
+  const double c_ratio = (peak(pt, 2, "vy").time - peak(pt, 0, "vy").time) / (top.time - in.time);
+  EXPECT_GT(c_ratio, 0.0);
+  EXPECT_LT(c_ratio, 0.71);
 }

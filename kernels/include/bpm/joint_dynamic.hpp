@@ -51,12 +51,14 @@ struct TransitionSettings {
 };
 
 struct TransitionReport {
+  bool reused = false;         // the run started from a settled state: these are its transition's
   long steps = 0;              // all transition steps
   int rounds = 0;              // damped rounds taken (1 when the first was enough)
   double rms_velocity = 0.0;   // m/s, at the check that passed
   double limit = 0.0;          // m/s, quiet_fraction * amplitude
   std::vector<double> rms_history;  // m/s, at every check
   json to_json() const;
+  static TransitionReport from_json(const json& j);
 };
 
 struct JointInjectParams {
@@ -104,6 +106,17 @@ struct JointInjectResult {
   long steps = 0;                  // injection steps
 };
 
+// A settled state: the model right after a transition, with its velocities
+// and contact histories, and the transition's report in meta
+// "settled_transition". A run of the same stress, amplitude, dt and
+// transition settings would settle the same way, so the frequency series and
+// the S runs start from the main series' settled states instead of settling
+// again (docs/joint_shear.md#one-transition-per-state).
+struct SettledState {
+  bool start_settled = false;  // `m` is a settled state: no transition
+  std::string save_path;       // where to write the settled state (empty: nowhere)
+};
+
 // Runs transition + injection on a compressed state. Probes are the balls
 // with the given ids (genesis ids survive the joint cut), else those
 // nearest to the positions, so the joint and the reference run record
@@ -114,7 +127,8 @@ struct JointInjectResult {
 JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
                                    const ProbePositions& probes,
                                    const std::vector<double>& probe_heights_m,
-                                   const std::vector<double>& snapshot_times, bool show_progress);
+                                   const std::vector<double>& snapshot_times, bool show_progress,
+                                   const SettledState& settled = {});
 
 // Probe positions of the joint run: per section, the balls choose_probes
 // picks at input_height, joint - reflected_offset, height - top_offset.

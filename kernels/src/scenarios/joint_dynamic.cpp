@@ -29,8 +29,20 @@ TransitionSettings TransitionSettings::from_json(const json& j) {
 }
 
 json TransitionReport::to_json() const {
-  return {{"steps", steps}, {"rounds", rounds}, {"rms_velocity_m_s", rms_velocity},
-          {"limit_m_s", limit}, {"rms_history_m_s", rms_history}};
+  json j = {{"steps", steps}, {"rounds", rounds}, {"rms_velocity_m_s", rms_velocity},
+            {"limit_m_s", limit}, {"rms_history_m_s", rms_history}};
+  if (reused) j["reused"] = true;  // runs that settle keep their bytes
+  return j;
+}
+
+TransitionReport TransitionReport::from_json(const json& j) {
+  TransitionReport r;
+  r.steps = j.at("steps").get<long>();
+  r.rounds = j.at("rounds").get<int>();
+  r.rms_velocity = j.at("rms_velocity_m_s").get<double>();
+  r.limit = j.at("limit_m_s").get<double>();
+  r.rms_history = j.at("rms_history_m_s").get<std::vector<double>>();
+  return r;
 }
 
 JointInjectParams JointInjectParams::from_json(const json& j) {
@@ -156,15 +168,17 @@ TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
 JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
                                    const ProbePositions& probes,
                                    const std::vector<double>& probe_heights_m,
-                                   const std::vector<double>& snapshot_times, bool show_progress) {
+                                   const std::vector<double>& snapshot_times, bool show_progress,
+                                   const SettledState& settled) {
   const auto start = std::chrono::steady_clock::now();
   auto& q = m.particles;
   q.restore_physical_inertia();
-  for (auto* v : {&q.vx, &q.vy, &q.omega}) std::fill(v->begin(), v->end(), 0.0);
+  if (!settled.start_settled)
+    for (auto* v : {&q.vx, &q.vy, &q.omega}) std::fill(v->begin(), v->end(), 0.0);
   auto gate = std::make_shared<double>(kInf);
   auto boundaries = build_joint_wave_boundaries(m, p, gate);  // halves the top
   const std::vector<double> inv_mass = q.inv_mass, inv_inertia = q.inv_inertia;
-  const double s0 = p.transition.mass_scale_start;
+  const double s0 = settled.start_settled ? 1.0 : p.transition.mass_scale_start;
   for (std::size_t i = 0; i < q.size(); ++i) {
     q.inv_mass[i] /= s0;
     q.inv_inertia[i] /= s0;
@@ -174,7 +188,19 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   Stepper st(m, s, std::move(boundaries));
 
   JointInjectResult out;
-  out.transition = settle(st, m, p, inv_mass, inv_inertia, show_progress);
+  if (settled.start_settled) {
+    if (!m.meta.contains("settled_transition"))
+      throw InputError("the state is not a settled one (it has no meta 'settled_transition')");
+    out.transition = TransitionReport::from_json(m.meta.at("settled_transition"));
+    out.transition.reused = true;
+  } else {
+    out.transition = settle(st, m, p, inv_mass, inv_inertia, show_progress);
+  }
+  if (!settled.save_path.empty()) {
+    Model copy = m;
+    copy.meta["settled_transition"] = out.transition.to_json();
+    save_state(settled.save_path, copy);
+  }
 
   // probes: the balls nearest to the given positions
   const Box box = bounding_box(q);
