@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stage_runner import param_hash, write_text_atomic  # noqa: E402
 import verification_params  # noqa: E402
 from report_joint import joint_rows  # noqa: E402
-from report_joint_shear import shear_rows  # noqa: E402
+from report_joint_shear import shear_rows, shear_table  # noqa: E402
 from report_rows import at_most, near, row, text_row, within  # noqa: E402
 from report_speed_estimators import speed_estimator_section  # noqa: E402
 from resolution_tables import PAPER  # noqa: E402
@@ -215,10 +215,12 @@ def build(results, config):
     out += table(rock_rows(pack, uni, runs))
     out += ["", "### The joint (Sect. 3–4)", ""]
     out += table(joint_rows(os.path.join(results, "joint", "summary", "summary.json"), comp, runs))
-    shear = shear_rows(os.path.join(results, "joint", "shear", "summary", "summary.json"))
-    if shear:
-        out += ["", "### Shear waves across the joint (beyond the paper; docs/joint_shear.md)", ""]
-        out += table(shear)
+    shear_path = os.path.join(results, "joint", "shear", "summary", "summary.json")
+    if os.path.exists(shear_path):
+        out += ["", "### Shear waves across the joint (beyond the paper; docs/joint_shear.md)", "",
+                "K_s from the S runs (path-loss corrected) beside the static ±shear probe and the "
+                "joint's normal stiffness; stiffness in GPa/m.", ""]
+        out += shear_table(shear_path) + [""] + table(shear_rows(shear_path))
     out += ["", "### Verification (no paper needed; pipeline/rules/verification.smk)", ""]
     out += table(verification_rows(os.path.join(results, "verification", "summary",
                                                  "summary.json")))

@@ -9,7 +9,7 @@ import pytest
 
 import joint_shear_summary
 from conftest import REPO
-from report_joint_shear import shear_rows
+from report_joint_shear import shear_rows, shear_table
 
 STRESSES = [1e6, 25e6, 120e6]
 RHO, C_P = 2650.0, 4050.0
@@ -75,10 +75,14 @@ def test_report_rows_judge_only_from_5_MPa(tmp_path):
     path.write_text(json.dumps(summary()))
     rows = {r["name"]: r for r in shear_rows(str(path))}
     # K_s from R over T is 1.111: outside 10 % at 25 and 120 MPa, not judged at 1 MPa
+    assert len(rows) == 2 * len(STRESSES)
     assert rows["K_s from R / from T at 1 MPa"]["verdict"] == "–"
     assert rows["K_s from R / from T at 25 MPa"]["verdict"] == "FAIL"
     assert rows["S √(R²+T²) at 120 MPa"]["verdict"] == "pass"  # 0.985, within 2 %
     assert shear_rows(str(tmp_path / "absent.json")) == []
+    table = shear_table(str(path))
+    assert len(table) == 2 + len(STRESSES)
+    assert table[2].startswith("| 1 | 2480 | 90 | 100 | 40 |")  # GPa/m, from the inputs above
 
 
 @pytest.mark.parametrize("name", ["fig22_shear_stiffness", "fig02b_ddt_p_and_s"])
