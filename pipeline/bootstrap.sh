@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Install the Debian packages bpmwave needs (only if some are missing), then build the C++ executables.
+# Install the Debian packages bpmwave needs (only if some are missing), then build.
+#   pipeline/bootstrap.sh              everything: the library, the executables, tests, benchmark
+#   pipeline/bootstrap.sh TARGET...    only these targets (the main job builds its executables)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,4 +12,4 @@ PACKAGES=(cmake ninja-build g++ libeigen3-dev libfftw3-dev nlohmann-json3-dev li
 pipeline/install_packages.sh bootstrap "${PACKAGES[@]}"
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j2
+cmake --build build -j2 ${1:+--target "$@"}

@@ -47,7 +47,9 @@ recover_stale_lock() {
     snakemake --unlock --cores 1 --configfile "configs/$config.yaml" >/dev/null
 }
 
-[[ "${BPMWAVE_SKIP_BOOTSTRAP:-0}" == 1 ]] || pipeline/bootstrap.sh
+# the study needs the five executables only; pipeline/test.sh builds the tests too
+[[ "${BPMWAVE_SKIP_BOOTSTRAP:-0}" == 1 ]] ||
+    pipeline/bootstrap.sh packing compress dynamic-inject extract-waves fit-ddt
 recover_stale_lock
 # ARGS before --configfile, which would take every following word as a config file.
 # --scheduler greedy: Snakemake's default ILP scheduler solves a linear program each time jobs

@@ -7,14 +7,11 @@
 #                   the wave stresses in the schedule so their states are saved, jointed and
 #                   intact (states/intact/, the wave runs' reference);
 #   joint_inject    per wave stress: static -> dynamic transition and the 15 kHz Ricker pulse,
-#                   on the jointed state and on the intact state at the same stress
-#                   (dynamic-inject mode joint); it keeps both states as the transition left
-#                   them, from which the frequency series and the S runs start
-#                   (docs/joint_shear.md#one-transition-per-state);
+#                   jointed and intact (dynamic-inject mode joint), keeping both settled states
+#                   for the series and the S runs (docs/joint_shear.md#one-transition-per-state);
 #   joint_extract   extract-waves mode joint (input, reflected, transmitted, spectra);
 #   joint_fit       fit-ddt (K_T, K_R, T, R, energy balance, group delay);
-#   joint_summary   the per-stress table with the static tangent stiffness and the checks of
-#                   the issue, into the results DB (stage "joint_summary");
+#   joint_summary   the per-stress table, static stiffness beside it, into the results DB;
 #   Figs. 16-21.
 #
 # Why a taller specimen: the bottom strip is held (zero velocity outside the pulse), so the
@@ -22,9 +19,8 @@
 # joint) that echo follows the reflected wave by 2 (h_joint - 0.135) / c_p: 79 us in the
 # paper's 600 mm specimen, less than the 15 kHz Ricker's own length (about 1.8 / f = 120 us),
 # so the echo falls inside the reflected window and K_R cannot be isolated. With 800 mm it is
-# 126 us and the windows are clean (extract-waves reports the margins; a window reaching the
-# next arrival is a warning in waves.json). Set joint.height_m: 0.6 to reproduce the paper's
-# geometry and read the warning.
+# 126 us and the windows are clean (extract-waves warns in waves.json of a window reaching the
+# next arrival). Set joint.height_m: 0.6 for the paper's geometry and its warning.
 # Included before database.smk, which ingests joint_run_files().
 import json
 import time
