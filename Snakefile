@@ -36,6 +36,7 @@ include: "pipeline/rules/packing.smk"
 include: "pipeline/rules/waves.smk"
 include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/speed_estimators.smk"  # after resolution.smk, before database.smk
+include: "pipeline/rules/shear_resolution.smk"  # S waves in the packings; after resolution.smk
 include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint_series.smk"  # the frequency series' runs (joint.smk's summary reads them)

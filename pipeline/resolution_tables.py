@@ -30,6 +30,7 @@ from stage_runner import write_json_atomic, write_text_atomic  # noqa: E402
 # the summary's analysis, re-exported for the tests and the figure scripts
 from resolution_summary import (SPEED_AGREEMENT, measurable, segment_speeds,  # noqa: E402,F401
                                 summarise, threshold_crossing)
+import shear_resolution  # noqa: E402
 
 # Paper values (Resende et al. 2010, Table 1 and Sect. 2.11-2.13; docs/paper.md), the one
 # table the report, the tables and the summaries take them from. Dispersion: the change of
@@ -113,6 +114,9 @@ def tables(results_dir, out_dir):
                                                          "summary.json"))})
     if not reports:
         raise SystemExit(f"error: {results_dir} holds no packing reports")
+    shear = ordered({os.path.basename(os.path.dirname(p)): read_json(p)
+                     for p in glob.glob(os.path.join(results_dir, "resolution_s", "*",
+                                                     "summary.json"))})
 
     # Table 1: the packings as built.
     columns = [("case", "packing"), ("n_particles", "N"), ("paper_n_particles", "N paper"),
@@ -120,7 +124,8 @@ def tables(results_dir, out_dir):
                ("kn_N_per_m", "kn (N/m)"), ("ks_N_per_m", "ks (N/m)"),
                ("rho_ball_kg_m3", "ρ_ball (kg/m³)"), ("porosity", "porosity"),
                ("paper_porosity", "porosity paper"), ("rho_continuum_kg_m3", "ρ_continuum (kg/m³)"),
-               ("coordination_number", "bonds per disk"), ("n_contacts", "contacts")]
+               ("coordination_number", "bonds per disk"), ("n_contacts", "contacts"),
+               ("c_s_analytic_m_s", "c_s long-wave (m/s)"), ("c_s_mean_m_s", "c_s measured (m/s)")]
     rows = []
     for case, rep in reports.items():
         p = packing_params[case]
@@ -140,7 +145,9 @@ def tables(results_dir, out_dir):
                "paper_porosity": paper.get("porosity"),
                "rho_continuum_kg_m3": rep.get("rho_continuum_kg_m3"),
                "coordination_number": rep.get("coordination_number"),
-               "n_contacts": rep.get("n_contacts")}
+               "n_contacts": rep.get("n_contacts"),
+               "c_s_analytic_m_s": rep.get("c_s_analytic_m_s") or None,
+               "c_s_mean_m_s": shear[case]["c_s_mean_m_s"] if case in shear else None}
         text = dict(raw)
         text.update({"kn_N_per_m": f"{p['kn_N_per_m']:.3g}", "ks_N_per_m": f"{p['ks_N_per_m']:.3g}",
                      "rho_ball_kg_m3": fmt(p["rho_ball_kg_m3"]),
@@ -148,13 +155,17 @@ def tables(results_dir, out_dir):
                      "paper_porosity": fmt(100 * paper["porosity"], 2) + " %" if paper else "–",
                      "paper_n_particles": paper.get("n_particles", "–"),
                      "rho_continuum_kg_m3": fmt(rep.get("rho_continuum_kg_m3"), 1),
-                     "coordination_number": fmt(rep.get("coordination_number"), 2)})
+                     "coordination_number": fmt(rep.get("coordination_number"), 2),
+                     "c_s_analytic_m_s": fmt(raw["c_s_analytic_m_s"]),
+                     "c_s_mean_m_s": fmt(raw["c_s_mean_m_s"])})
         rows.append({"raw": raw, "text": text})
     write_table(out_dir, "table1_packings", columns, rows,
                 "Table 1 regenerated from results/<name>/packing/*/report.json. Porosity: "
                 "1 − (sum of disk areas) / (bounding box area) for the lattices (their edges "
                 "add void beyond the infinite lattice's value), / (vessel area W H) for the "
-                "BPM; ρ_continuum: the lattice's infinite-packing value, or mass / box area.")
+                "BPM; ρ_continuum: the lattice's infinite-packing value, or mass / box area. "
+                "c_s measured: the S runs' mean (resolution_shear); – where a packing has no "
+                "shear springs or its S runs are off.")
 
     # c_p and lambda/d at the loss threshold beside the paper.
     columns = [("case", "packing"), ("c_p_mean_m_s", "c_p mean (m/s)"),
@@ -186,6 +197,13 @@ def tables(results_dir, out_dir):
                 else s["lambda_over_d_status"],
                 "lambda_over_d_paper": fmt(lod_paper), "lambda_over_d_vs_paper": fmt(vs, percent=True)}
         rows.append({"raw": raw, "text": text})
+    if shear:
+        write_table(out_dir, "resolution_shear", shear_resolution.COLUMNS,
+                    shear_resolution.table_rows(shear, fmt),
+                    "S waves (motion along x, the top's shear dashpot): mid-model c_s averaged "
+                    "over the frequencies where it is measurable, against the lattice's long-wave "
+                    "c_s = sqrt(3 (kn + ks) / (2 pi rho)); λ/d at the same loss threshold with "
+                    "λ = c_s mean / f (pipeline/shear_resolution.py).")
     threshold = next(iter(summaries.values()))["loss_threshold"] if summaries else 0.05
     write_table(out_dir, "resolution", columns, rows,
                 "Mid-model c_p averaged over the frequencies where it is measurable (the peak and "

@@ -191,6 +191,17 @@ def calibration_speeds(config, case, calibration_waves):
     }
 
 
+def shear_inject_params(static, packing_report):
+    """The S run of a resolution-study packing: inject_params with polarization S, its record
+    long enough for the pulse to pass the top section at the shear dashpot's c_s."""
+    p = inject_params(static, packing_report)
+    f = static["frequency_Hz"]
+    p["duration_s"] = (2 * static["shift_periods"] / f
+                       + static["duration_height_factor"] * static["height_m"] / p["absorb_cs_m_s"])
+    p["polarization"] = "S"
+    return p
+
+
 def extract_params(config):
     w = config["waves"]
     return {

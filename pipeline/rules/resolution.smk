@@ -17,7 +17,11 @@ import resolution_tables
 BPM_CASES = [c for c in CASES if study_params.is_bpm(config, c)]
 FIGURE_SCRIPTS = ["fig11_ricker", "fig12_velocity_along_model", "fig13_velocity_change",
                   "fig14_amplitude_decay", "fig15_amplitude_loss"]
-TABLES = [f"{RESULTS}/tables/{stem}.{ext}" for stem in ("table1_packings", "resolution")
+# S waves in the packings with shear springs (shear_resolution.smk), in Table 1 and a table
+SHEAR_CASES = ([c for c in CASES if config["packings"][c]["ks_over_kn"] > 0]
+               if config["resolution"].get("shear_waves", True) else [])
+TABLES = [f"{RESULTS}/tables/{stem}.{ext}"
+          for stem in ("table1_packings", "resolution") + (("resolution_shear",) * bool(SHEAR_CASES))
           for ext in ("md", "csv", "json")]
 
 
@@ -30,6 +34,10 @@ def speeds_file(case):
 
 def resolution_run_files():
     runs = expand(f"{RESULTS}/resolution/{{case}}/run.json", case=CASES)
+    runs += expand(f"{RESULTS}/resolution_s/{{case}}/run.json", case=SHEAR_CASES)
+    for stage in ("inject_s", "waves_s"):
+        runs += expand(f"{RESULTS}/{stage}/{{case}}/{{freq}}/run.json", case=SHEAR_CASES,
+                       freq=FREQS)
     for stage in ("inject", "waves"):
         runs += expand(f"{RESULTS}/calibration/{{case}}/{stage}/run.json", case=BPM_CASES)
     return runs
@@ -150,6 +158,7 @@ rule resolution_tables:
         tool=os.path.join(REPO, "pipeline/resolution_tables.py"),
         reports=expand(f"{RESULTS}/packing/{{case}}/report.json", case=CASES),
         summaries=expand(f"{RESULTS}/resolution/{{case}}/summary.json", case=CASES),
+        shear=expand(f"{RESULTS}/resolution_s/{{case}}/summary.json", case=SHEAR_CASES),
     output:
         # the CSV tables in the Snakemake report; the .md and .json beside them are the same
         [report(t, caption="../report/tables.rst", category="Tables") if t.endswith(".csv")

@@ -247,6 +247,13 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      shear_waves:
+        description: >
+          S waves at every study frequency in each packing with shear springs (ks_over_kn
+          > 0): c_s and lambda/d at the loss threshold, in Table 1 and the table
+          resolution_shear (pipeline/rules/shear_resolution.smk).
+        type: boolean
+        default: true
       calibration_frequency_Hz:
         description: >
           Ricker frequency of the calibration run that measures c_p of a kind bpm

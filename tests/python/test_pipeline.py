@@ -27,7 +27,8 @@ def planned_jobs(dry_run_output):
 BPM_STAGES = {"calibration_inject": 1, "calibration_waves": 1, "uniaxial": 1}
 
 
-def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS), with_bpm=False):
+def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS), with_bpm=False, n_shear=2):
+    """n_shear: the packings with shear springs, which the S runs of shear_resolution.smk add."""
     results = workdir / "results" / "quick"
     con = sqlite3.connect(results / "results.sqlite")
     stages = dict(con.execute("SELECT stage, COUNT(*) FROM runs GROUP BY stage"))
@@ -39,6 +40,9 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS), with_bpm=False):
     # of every wave run (speed_estimators.smk)
     expected = {"packing": n_cases, "inject": n_cases * n_freqs, "waves": n_cases * n_freqs,
                 "resolution": n_cases, "speed_estimators": n_cases * n_freqs + with_bpm}
+    if n_shear:
+        expected.update({"inject_s": n_shear * n_freqs, "waves_s": n_shear * n_freqs,
+                         "resolution_s": n_shear})
     assert stages == {**expected, **(BPM_STAGES if with_bpm else {})}
     assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
     speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
@@ -105,7 +109,7 @@ def test_failing_executable_fails_the_job_and_keeps_its_log(tmp_path, stub_bin, 
 def test_quick_pipeline_with_real_executables(tmp_path):
     run_snakemake(tmp_path, "--cores", "2", "--configfile", QUICK, timeout=900)
     # the quick config runs the BPM's branch: four packings
-    con = check_study(tmp_path, n_cases=4, with_bpm=True)
+    con = check_study(tmp_path, n_cases=4, with_bpm=True, n_shear=3)
     for (value,) in con.execute(
             "SELECT value FROM metrics WHERE name IN ('c_p_peak', 'c_p_xcorr', 'c_p_mean')"):
         assert 1000.0 < value < 10000.0, "implausible P-wave speed"
