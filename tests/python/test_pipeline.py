@@ -45,8 +45,11 @@ def check_study(workdir, n_cases=3, n_freqs=len(QUICK_FREQS), with_bpm=False, n_
                          "resolution_s": n_shear})
     assert stages == {**expected, **(BPM_STAGES if with_bpm else {})}
     assert con.execute("SELECT COUNT(*) FROM runs WHERE status != 'ok'").fetchone() == (0,)
-    speeds = con.execute("SELECT COUNT(*) FROM metrics WHERE name = 'c_p_peak'").fetchone()[0]
-    assert speeds == n_cases * n_freqs + with_bpm  # and the BPM's calibration run
+    # one P speed per P run and the BPM's calibration run (the stand-ins name their S runs'
+    # speeds c_p too, the real extract-waves c_s)
+    speeds = con.execute("SELECT COUNT(*) FROM metrics JOIN runs USING (run_id) WHERE "
+                         "name = 'c_p_peak' AND stage IN ('waves', 'calibration_waves')").fetchone()[0]
+    assert speeds == n_cases * n_freqs + with_bpm
     figure = results / "figures" / "wave_speed_vs_frequency.png"
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -80,7 +83,9 @@ def test_quick_pipeline_with_stub_executables(tmp_path, stub_bin, write_yaml):
                                          "resolution_figure": 5, "report": 1,
                                          "speed_estimators": 3 * len(QUICK_FREQS),
                                          "speed_estimator_tables": 1,
-                                         "figure_speed_estimators": 1}
+                                         "figure_speed_estimators": 1,
+                                         # the S runs' extraction reads the same settings
+                                         "extract_s": 2 * len(QUICK_FREQS), "resolution_s": 2}
 
     # A specimen change re-runs everything downstream of the packings.
     taller = write_yaml("taller.yaml", {"specimen": {"height_m": 0.25}})
