@@ -116,6 +116,25 @@ def wave_rows(res):
     return rows
 
 
+def shear_wave_rows(res_s):
+    """The S runs of the resolution study (docs/joint_shear.md#s-waves-in-the-resolution-study):
+    a lattice's c_s at the lowest frequency against its long-wave value, within 1 %."""
+    rows = []
+    for case in ("hexa_kn_ks", "hexa_kn_2.5ks", "bpm"):
+        m = res_s.get(case)
+        if not m:
+            continue
+        ref = m.get("c_s_reference")
+        if ref:
+            rows.append(row(f"c_s {case} at the lowest frequency (m/s)",
+                            m.get("c_s_lowest_frequency"), "–", f"±1 % of long-wave {ref:.0f}",
+                            within(m.get("c_s_lowest_frequency"), ref, 0.01), "{:.0f}"))
+        rows.append(row(f"c_s {case}, mean (m/s)", m.get("c_s_mean"), "–", "–", None, "{:.0f}"))
+        rows.append(row(f"λ/d at 5 % loss in shear, {case}", m.get("lambda_over_d_5pct_s"), "–",
+                        "–", None, "{:.1f}"))
+    return rows
+
+
 def rock_rows(packing, uniaxial, runs):
     p, u = packing.get("bpm", {}), uniaxial.get("bpm", {})
     n, por, inner = p.get("n_particles"), p.get("porosity_vessel"), p.get("porosity_interior")
@@ -211,6 +230,10 @@ def build(results, config):
            "number below is read from this study's results database and summaries.", "",
            "## Headline numbers", "", "### Waves in the four packings (Sect. 2.10–2.13)", ""]
     out += table(wave_rows(res))
+    shear_waves = shear_wave_rows(metrics_of(con, "resolution_s"))
+    if shear_waves:
+        out += ["", "### S waves in the packings (beyond the paper; docs/joint_shear.md)", ""]
+        out += table(shear_waves)
     out += ["", "### The BPM rock (Sect. 2.1–2.3)", ""]
     out += table(rock_rows(pack, uni, runs))
     out += ["", "### The joint (Sect. 3–4)", ""]

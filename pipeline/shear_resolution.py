@@ -44,7 +44,13 @@ def summarise_shear(case, report, injects, waves_list, threshold):
                "loss_threshold": threshold,
                "lambda_over_d_at_threshold": None if math.isnan(lod) else lod,
                "lambda_over_d_status": status}
+    lowest = speed_runs[0]  # the long-wave limit the lattice's c_s is
+    summary["c_s_lowest_frequency_m_s"] = lowest["c_s_xcorr_m_s"]
+    summary["lowest_frequency_Hz"] = lowest["frequency_Hz"]
     metrics = [("c_s_mean", c_s_mean, "m/s"), ("c_s_reference", c_ref, "m/s"),
+               ("c_s_lowest_frequency", lowest["c_s_xcorr_m_s"], "m/s"),
+               ("c_s_lowest_deviation", lowest["c_s_xcorr_m_s"] / c_ref - 1.0 if c_ref else None,
+                "1"),
                ("c_s_deviation", c_s_mean / c_ref - 1.0 if c_ref else None, "1"),
                ("dispersion_s_fmin_fmax", summary["dispersion"], "1"),
                ("lambda_over_d_5pct_s", summary["lambda_over_d_at_threshold"], "1"),

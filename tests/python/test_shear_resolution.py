@@ -34,6 +34,7 @@ def test_speed_dispersion_and_the_loss_threshold():
         math.exp(math.log(lod[0]) + w * (math.log(lod[1]) - math.log(lod[0]))))
     names = {m["name"]: m["value"] for m in s["metrics"]}
     assert names["c_s_deviation"] == pytest.approx(s["c_s_mean_m_s"] / C_S - 1)
+    assert names["c_s_lowest_deviation"] == pytest.approx(c[0] / C_S - 1)
     rows = table_rows({"hex": s}, fmt)
     assert rows[0]["text"]["c_s_reference_m_s"] == "3700"
 
