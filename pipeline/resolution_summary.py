@@ -53,6 +53,24 @@ def measurable(c_xcorr, c_peak):
     return c_peak > 0 and c_xcorr > 0 and abs(c_xcorr / c_peak - 1.0) <= SPEED_AGREEMENT
 
 
+def speed_and_loss_crossing(runs, wave, mean_radius_m, threshold):
+    """What the P and the S summaries share (docstring; `wave` is "c_p" or "c_s"): sorts `runs`
+    by frequency, marks each run's speed measurable and gives it lambda_over_d; returns the
+    measurable runs, their mean speed, d and lambda/d at the threshold with its status."""
+    runs.sort(key=lambda r: r["frequency_Hz"])
+    for r in runs:
+        r["speed_measurable"] = measurable(r[f"{wave}_xcorr_m_s"], r[f"{wave}_peak_m_s"])
+    speed_runs = [r for r in runs if r["speed_measurable"]] or runs
+    speeds = [r[f"{wave}_xcorr_m_s"] for r in speed_runs]
+    mean = sum(speeds) / len(speeds)
+    d = 2.0 * mean_radius_m
+    for r in runs:
+        r["lambda_over_d"] = mean / r["frequency_Hz"] / d
+    lod, status = threshold_crossing([r["lambda_over_d"] for r in runs],
+                                     [r["loss"] for r in runs], threshold)
+    return speed_runs, mean, d, lod, status
+
+
 def summarise(params, report, injects, waves_list):
     """Per-packing summary of one packing's runs (see the module docstring)."""
     runs = []
@@ -67,19 +85,11 @@ def summarise(params, report, injects, waves_list):
             "peak_amplitude_m_s": list(waves["peak_amplitude_m_s"]),
             "sections_m": list(waves["sections_m"]),
         })
-    runs.sort(key=lambda r: r["frequency_Hz"])
-    for r in runs:
-        r["speed_measurable"] = measurable(r["c_p_xcorr_m_s"], r["c_p_peak_m_s"])
-    speed_runs = [r for r in runs if r["speed_measurable"]] or runs
-    c_p = [r["c_p_xcorr_m_s"] for r in speed_runs]
-    c_p_mean = sum(c_p) / len(c_p)
-    c_p_mean_peak = sum(r["c_p_peak_m_s"] for r in speed_runs) / len(speed_runs)
-    d = 2.0 * float(report["mean_radius_m"])
-    for r in runs:
-        r["lambda_over_d"] = c_p_mean / r["frequency_Hz"] / d
     threshold = params["loss_threshold"]
-    lod, status = threshold_crossing([r["lambda_over_d"] for r in runs],
-                                     [r["loss"] for r in runs], threshold)
+    speed_runs, c_p_mean, d, lod, status = speed_and_loss_crossing(
+        runs, "c_p", float(report["mean_radius_m"]), threshold)
+    c_p = [r["c_p_xcorr_m_s"] for r in speed_runs]
+    c_p_mean_peak = sum(r["c_p_peak_m_s"] for r in speed_runs) / len(speed_runs)
     dispersion = c_p[-1] / c_p[0] - 1.0
     analytic = report.get("c_p_analytic_m_s")
     c_ref = float(analytic) if analytic is not None else params.get("c_p_paper_m_s")

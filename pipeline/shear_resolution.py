@@ -14,7 +14,7 @@ has none.
 """
 import math
 
-from resolution_summary import measurable, threshold_crossing
+from resolution_summary import speed_and_loss_crossing
 
 
 def summarise_shear(case, report, injects, waves_list, threshold):
@@ -24,17 +24,9 @@ def summarise_shear(case, report, injects, waves_list, threshold):
                      "c_s_xcorr_m_s": float(waves["speed_xcorr_m_s"]),
                      "c_s_peak_m_s": float(waves["speed_peak_m_s"]),
                      "loss": 1.0 - float(waves["amplitude_ratio"][-1])})
-    runs.sort(key=lambda r: r["frequency_Hz"])
-    for r in runs:
-        r["speed_measurable"] = measurable(r["c_s_xcorr_m_s"], r["c_s_peak_m_s"])
-    speed_runs = [r for r in runs if r["speed_measurable"]] or runs
+    speed_runs, c_s_mean, d, lod, status = speed_and_loss_crossing(
+        runs, "c_s", float(report["mean_radius_m"]), threshold)
     c_s = [r["c_s_xcorr_m_s"] for r in speed_runs]
-    c_s_mean = sum(c_s) / len(c_s)
-    d = 2.0 * float(report["mean_radius_m"])
-    for r in runs:
-        r["lambda_over_d"] = c_s_mean / r["frequency_Hz"] / d
-    lod, status = threshold_crossing([r["lambda_over_d"] for r in runs],
-                                     [r["loss"] for r in runs], threshold)
     analytic = report.get("c_s_analytic_m_s")
     c_ref = float(analytic) if analytic else None
     summary = {"case": case, "runs": runs, "mean_diameter_m": d, "c_s_mean_m_s": c_s_mean,
