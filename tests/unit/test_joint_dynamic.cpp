@@ -182,8 +182,19 @@ TEST(JointDynamic, ARunFromTheSettledStateRecordsTheSameWave) {
   for (std::size_t c = 0; c < a.traces.data.size(); ++c)
     worst = std::max(worst, bpm::test::max_abs_difference(a.traces.data[c], b.traces.data[c]));
   EXPECT_LT(worst, 1e-6 * p.amplitude);
-  // a state that did not come from a transition is refused
+  // a state that did not come from a transition is refused, and so is a settled
+  // state asked to stand for another stress (its transition would differ)
   EXPECT_THROW(bpm::run_joint_inject(rock, p, probes, {}, {}, false, {true, ""}), bpm::InputError);
+  auto other = p;
+  other.stress *= 2;
+  auto again = bpm::load_state(dir / "s.bin");
+  try {
+    bpm::run_joint_inject(again, other, probes, {}, {}, false, {true, ""});
+    ADD_FAILURE() << "a settled state of another stress was accepted";
+  } catch (const bpm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'stress_Pa' = 10000000"), std::string::npos)
+        << e.what();
+  }
 }
 
 // The S run across the joint: the platen drives vx, the sides are free in x

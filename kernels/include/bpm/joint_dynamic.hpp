@@ -48,6 +48,7 @@ struct TransitionSettings {
   double quiet_fraction = 0.01;     // RMS velocity limit over the wave amplitude
   int max_rounds = 4;               // damped rounds before the run is refused
   static TransitionSettings from_json(const json& j);
+  json to_json() const;
 };
 
 struct TransitionReport {
@@ -116,6 +117,17 @@ struct SettledState {
   bool start_settled = false;  // `m` is a settled state: no transition
   std::string save_path;       // where to write the settled state (empty: nowhere)
 };
+
+// What a transition's outcome depends on: stress, amplitude (the quiet limit),
+// dt, the top's dashpot speeds and the transition settings (meta "settled_by").
+json settling_conditions(const JointInjectParams& p);
+// Writes `m` as settled by a run of `p`, with the transition's report.
+void save_settled_state(const std::string& path, const Model& m, const JointInjectParams& p,
+                        const TransitionReport& r);
+// The report of the transition that settled `m` (reused = true); refused
+// (InputError naming the key) when `m` is not a settled state or was settled
+// under other conditions than `p`'s.
+TransitionReport settled_transition(const Model& m, const JointInjectParams& p);
 
 // Runs transition + injection on a compressed state. Probes are the balls
 // with the given ids (genesis ids survive the joint cut), else those

@@ -12,39 +12,6 @@
 
 namespace bpm {
 
-TransitionSettings TransitionSettings::from_json(const json& j) {
-  reject_unknown_keys(j, {"mass_scale_start", "stages", "steps_per_stage", "damping",
-                          "decay_steps", "quiet_steps", "quiet_fraction", "max_rounds"},
-                      "dynamic-inject (joint mode, transition)");
-  TransitionSettings t;
-  t.mass_scale_start = require_number(j, "mass_scale_start", 1.0, 1e12);
-  t.stages = static_cast<int>(require_integer(j, "stages", 1, 100));
-  t.steps_per_stage = require_integer(j, "steps_per_stage", 0, 100000000);
-  t.damping = require_number(j, "damping", 0.0, 0.99);
-  t.decay_steps = require_integer(j, "decay_steps", 0, 100000000);
-  t.quiet_steps = require_integer(j, "quiet_steps", 1, 100000000);
-  t.quiet_fraction = require_positive(j, "quiet_fraction", 1.0);
-  t.max_rounds = static_cast<int>(require_integer(j, "max_rounds", 1, 1000));
-  return t;
-}
-
-json TransitionReport::to_json() const {
-  json j = {{"steps", steps}, {"rounds", rounds}, {"rms_velocity_m_s", rms_velocity},
-            {"limit_m_s", limit}, {"rms_history_m_s", rms_history}};
-  if (reused) j["reused"] = true;  // runs that settle keep their bytes
-  return j;
-}
-
-TransitionReport TransitionReport::from_json(const json& j) {
-  TransitionReport r;
-  r.steps = j.at("steps").get<long>();
-  r.rounds = j.at("rounds").get<int>();
-  r.rms_velocity = j.at("rms_velocity_m_s").get<double>();
-  r.limit = j.at("limit_m_s").get<double>();
-  r.rms_history = j.at("rms_history_m_s").get<std::vector<double>>();
-  return r;
-}
-
 JointInjectParams JointInjectParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stress_Pa", "frequency_Hz", "amplitude_m_s", "shift_periods",
                           "dt_s", "duration_s", "input_height_m", "reflected_offset_m",
@@ -188,19 +155,9 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   Stepper st(m, s, std::move(boundaries));
 
   JointInjectResult out;
-  if (settled.start_settled) {
-    if (!m.meta.contains("settled_transition"))
-      throw InputError("the state is not a settled one (it has no meta 'settled_transition')");
-    out.transition = TransitionReport::from_json(m.meta.at("settled_transition"));
-    out.transition.reused = true;
-  } else {
-    out.transition = settle(st, m, p, inv_mass, inv_inertia, show_progress);
-  }
-  if (!settled.save_path.empty()) {
-    Model copy = m;
-    copy.meta["settled_transition"] = out.transition.to_json();
-    save_state(settled.save_path, copy);
-  }
+  out.transition = settled.start_settled ? settled_transition(m, p)
+                                         : settle(st, m, p, inv_mass, inv_inertia, show_progress);
+  if (!settled.save_path.empty()) save_settled_state(settled.save_path, m, p, out.transition);
 
   // probes: the balls nearest to the given positions
   const Box box = bounding_box(q);
