@@ -70,7 +70,7 @@ bpm::WaveTestParams wave(double joint_height) {
 }
 
 bpm::JointWaveParams extraction(double joint_height) {
-  return {0, 1, 2, joint_height, c_s(), 100e-6, 400e-6, 0.05, 4, 100e3};
+  return {0, 1, 2, joint_height, c_s(), 100e-6, 400e-6, 0.05, 4, 100e3, true};  // c_s: S
 }
 
 // The joint's normal spring in the rock's ratio, so that its shear spring
@@ -98,7 +98,13 @@ void check_interface(double spec, const bpm::Traces& ref) {
   const auto traces = bpm::run_wave_test(m, wave(li.joint_height), false);
   const auto waves = bpm::extract_joint_waves(traces, ref, extraction(li.joint_height));
   const auto w = bpm::joint_waves_from_json(bpm::to_json(waves));
-  const auto r = bpm::ddt::analyse(w, {rho_continuum(), c_s(), 0.1});
+  EXPECT_TRUE(w.shear);  // the waves file says the records are an S wave's
+  const auto r = bpm::ddt::analyse(w, {rho_continuum(), c_s(), 0.1, true});
+  // a P wave's speed for these records is refused, at the extraction and at the fit
+  auto as_p = extraction(li.joint_height);
+  as_p.shear = false;
+  EXPECT_THROW(bpm::extract_joint_waves(traces, ref, as_p), bpm::InputError);
+  EXPECT_THROW(bpm::ddt::analyse(w, {rho_continuum(), c_s(), 0.1, false}), bpm::InputError);
   const double KT = r["K_T_Pa_per_m"], KR = r["K_R_Pa_per_m"];
   const double energy = r["max_energy_error_band"];
   std::printf("K_s/(wZ_s) = %.2f: imposed K_s = %.5g Pa/m, K_T = %.5g (%+.3f %%), K_R = %.5g "

@@ -84,8 +84,9 @@ std::vector<double> phase_delay(const std::vector<double>& omega,
 // column, its metrics named *_input_section (docs/ddt.md).
 struct AnalysisParams {
   double rho;            // kg/m^3, continuum density
-  double c_p;            // m/s
+  double c_p;            // m/s, the analysed wave's speed (c_s for an S wave)
   double band_fraction;  // 1, e.g. 0.1
+  bool shear = false;    // the speed was given as "c_s_m_s": the waves must be an S wave's
   static AnalysisParams from_json(const json& j);
 };
 json analyse(const JointWaves& w, const AnalysisParams& p);

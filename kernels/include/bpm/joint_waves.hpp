@@ -41,6 +41,7 @@ struct JointWaveParams {
   double taper;          // 1, Tukey tapered fraction (0.05)
   int pad_factor;        // FFT length: next power of 2 >= pad_factor * window samples
   double f_max;          // Hz, highest frequency written
+  bool shear = false;    // the speed is c_s ("c_s_m_s"): the traces must be of an S wave
   static JointWaveParams from_json(const json& j);  // keys of the "joint" mode
 };
 
@@ -48,6 +49,7 @@ struct JointWaves {
   // probe heights actually used (m above the bottom), and the joint's
   double h_input = 0, h_reflected = 0, h_transmitted = 0, h_joint = 0;
   double c_p = 0;
+  bool shear = false;  // an S wave's records (vx): "polarization": "S" in the JSON
   double input_peak_time = 0;                                 // s
   double t_input = 0, t_reflected = 0, t_transmitted = 0;     // s, window starts
   double dt = 0;                                              // s, sampling

@@ -28,9 +28,13 @@ double require_open(const json& j, const std::string& key, double lo, double hi)
 long long require_integer(const json& j, const std::string& key, long long lo,
                           long long hi);
 std::string require_string(const json& j, const std::string& key);
-// m/s in (0, 1e5]: the speed of the wave an analysis times, given as exactly
-// one of "c_p_m_s" (a P wave) and "c_s_m_s" (an S wave).
-double require_wave_speed(const json& j);
+// The speed of the wave an analysis times, m/s in (0, 1e5], given as exactly
+// one of "c_p_m_s" (a P wave) and "c_s_m_s" (an S wave, shear = true).
+struct WaveSpeed {
+  double m_s;
+  bool shear;
+};
+WaveSpeed require_wave_speed(const json& j);
 // An optional boolean: `fallback` when the key is absent.
 bool optional_bool(const json& j, const std::string& key, bool fallback);
 std::vector<double> require_number_list(const json& j, const std::string& key,

@@ -171,7 +171,9 @@ AnalysisParams AnalysisParams::from_json(const json& j) {
   reject_unknown_keys(j, {"rho_kg_m3", "c_p_m_s", "c_s_m_s", "band_fraction"}, "fit-ddt");
   AnalysisParams p;
   p.rho = require_positive(j, "rho_kg_m3", 1e5);
-  p.c_p = require_wave_speed(j);
+  const auto speed = require_wave_speed(j);
+  p.c_p = speed.m_s;
+  p.shear = speed.shear;
   p.band_fraction = require_number(j, "band_fraction", 1e-4, 0.99);
   return p;
 }

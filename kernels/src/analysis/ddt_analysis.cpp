@@ -176,6 +176,12 @@ json group_delays(const JointWaves& w, const std::vector<double>& omega, const B
 }  // namespace
 
 json analyse(const JointWaves& w, const AnalysisParams& p) {
+  // Z = rho c of the wave the records carry
+  if (w.shear != p.shear)
+    throw InputError(std::string("the waves are ") + (w.shear ? "an S" : "a P") +
+                     " wave's, but the parameters give the speed as '" +
+                     (p.shear ? "c_s_m_s" : "c_p_m_s") + "': give it as '" +
+                     (p.shear ? "c_p_m_s" : "c_s_m_s") + "'");
   const double Z = p.rho * p.c_p;
   const std::size_t n = w.frequency.size();
   std::vector<double> omega(n);

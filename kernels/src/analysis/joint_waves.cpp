@@ -22,7 +22,9 @@ JointWaveParams JointWaveParams::from_json(const json& j) {
     throw InputError("parameters 'input_section', 'reflected_section', 'transmitted_section' "
                      "must be three different sections");
   p.joint_height = require_positive(j, "joint_height_m", 100.0);
-  p.c_p = require_wave_speed(j);
+  const auto speed = require_wave_speed(j);
+  p.c_p = speed.m_s;
+  p.shear = speed.shear;
   p.window_pre = require_positive(j, "window_pre_s", 1.0);
   p.window_length = require_positive(j, "window_length_s", 1.0);
   p.taper = require_number(j, "taper", 0.0, 1.0);
@@ -84,6 +86,13 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
   const std::string motion = wave_motion(joint);
   if (wave_motion(reference) != motion)
     throw InputError("the reference traces carry another polarization than the joint run's");
+  // the speed times the windows: it must be the recorded wave's
+  if ((motion == "vx") != p.shear)
+    throw InputError(std::string("the traces record ") + (motion == "vx" ? "an S" : "a P") +
+                     " wave, but the parameters give the speed as '" +
+                     (p.shear ? "c_s_m_s" : "c_p_m_s") + "': give it as '" +
+                     (p.shear ? "c_p_m_s" : "c_s_m_s") + "'");
+  w.shear = p.shear;
   const auto in = section_average(joint, p.input_section, motion);
   const auto above = section_average(joint, p.transmitted_section, motion);
   const auto below = section_average(joint, p.reflected_section, motion);

@@ -66,7 +66,7 @@ json to_json(const JointWaves& w) {
     for (double x : v) m = std::max(m, std::abs(x));
     return m;
   };
-  return {{"mode", "joint"},
+  json j = {{"mode", "joint"},
           {"sections_m", {{"input", w.h_input}, {"reflected", w.h_reflected},
                           {"transmitted", w.h_transmitted}, {"joint", w.h_joint}}},
           {"c_p_m_s", w.c_p},
@@ -90,6 +90,8 @@ json to_json(const JointWaves& w) {
              {"unit", "m/s"}},
             {{"name", "transmitted_peak_velocity"}, {"value", amp_max(w.transmitted_wave)},
              {"unit", "m/s"}}}}};
+  if (w.shear) j["polarization"] = "S";  // P waves keep their bytes
+  return j;
 }
 
 namespace {
@@ -104,6 +106,7 @@ JointWaves read_joint_waves(const json& j) {
   w.h_transmitted = number_at(s, "transmitted", "sections_m.");
   w.h_joint = number_at(s, "joint", "sections_m.");
   w.c_p = number_at(j, "c_p_m_s");
+  w.shear = j.contains("polarization") && j.at("polarization") == "S";
   w.input_peak_time = number_at(j, "input_peak_time_s");
   const auto& starts = j.at("window_start_s");
   w.t_input = number_at(starts, "input", "window_start_s.");

@@ -62,12 +62,12 @@ long long require_integer(const json& j, const std::string& key, long long lo, l
   return static_cast<long long>(v);
 }
 
-double require_wave_speed(const json& j) {
+WaveSpeed require_wave_speed(const json& j) {
   const bool p = j.contains("c_p_m_s"), s = j.contains("c_s_m_s");
   if (p == s)
     throw InputError("give exactly one of 'c_p_m_s' (a P wave) and 'c_s_m_s' (an S wave), the "
                      "speed of the wave analysed (m/s, in (0, 100000])");
-  return require_positive(j, p ? "c_p_m_s" : "c_s_m_s", 1e5);
+  return {require_positive(j, p ? "c_p_m_s" : "c_s_m_s", 1e5), s};
 }
 
 std::string require_string(const json& j, const std::string& key) {
