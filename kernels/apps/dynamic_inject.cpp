@@ -38,7 +38,9 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
 
   const auto probes = bpm::joint_probe_positions(jointed, p);
   const double hj = bpm::joint_line_height(jointed);
-  const double t_joint = p.shift_periods / p.frequency + (hj - p.input_height) / p.absorb_cp;
+  // when the pulse's peak reaches the joint, at the speed of the wave injected
+  const double c = p.polarization == bpm::Polarization::S ? p.absorb_cs : p.absorb_cp;
+  const double t_joint = p.shift_periods / p.frequency + (hj - p.input_height) / c;
   const std::vector<double> snap_times = {t_joint - 0.5 / p.frequency, t_joint,
                                           t_joint + 0.5 / p.frequency};
   auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true,

@@ -15,7 +15,7 @@ namespace {
 // up, is no arrival: the record ends too early (or has too few samples) or
 // the wave never came, and a speed from it would be a number without meaning.
 void require_arrival(const std::vector<double>& v, std::size_t section, const bpm::Traces& t,
-                     const std::string& path) {
+                     const std::string& path, const std::string& motion) {
   const auto top = std::max_element(v.begin(), v.end());
   const auto k = static_cast<std::size_t>(top - v.begin());
   const std::string where = "'" + path + "' section " + std::to_string(section) + ": ";
@@ -23,10 +23,10 @@ void require_arrival(const std::vector<double>& v, std::size_t section, const bp
     throw bpm::SimulationError(where + "the record has " + std::to_string(v.size()) +
                                " samples, an arrival needs at least 3");
   if (!(*top > 0.0))
-    throw bpm::SimulationError(where + "no arrival: the peak vy is " + bpm::number_text(*top) +
-                               " m/s, allowed > 0");
+    throw bpm::SimulationError(where + "no arrival: the peak " + motion + " is " +
+                               bpm::number_text(*top) + " m/s, allowed > 0");
   if (k == 0 || k + 1 == v.size())
-    throw bpm::SimulationError(where + "the peak of vy is at the record's " +
+    throw bpm::SimulationError(where + "the peak of " + motion + " is at the record's " +
                                (k == 0 ? "first" : "last") + " sample (t = " +
                                bpm::number_text(t.t0 + t.dt * static_cast<double>(k)) +
                                " s), allowed inside (0, " + std::to_string(v.size() - 1) +
@@ -51,11 +51,11 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& p
   const std::string motion = bpm::wave_motion(t);
   const std::string c = motion == "vx" ? "c_s" : "c_p";  // the metrics' names
   const auto reference = bpm::section_average(t, ref, motion);
-  require_arrival(reference, ref, t, path);
+  require_arrival(reference, ref, t, path, motion);
   const auto ref_peak = bpm::find_peak(reference, t.t0, t.dt);
   for (std::size_t k = 0; k < n; ++k) {
     const auto v = bpm::section_average(t, k, motion);
-    require_arrival(v, k, t, path);
+    require_arrival(v, k, t, path, motion);
     const auto pk = bpm::find_peak(v, t.t0, t.dt);
     heights.push_back(bpm::section_height(t, k));
     probes.push_back(bpm::probe_height(t, k));
