@@ -1,5 +1,6 @@
 """Parameters of the joint stages (pipeline/rules/joint.smk, joint_series.smk): what each
 executable of the joint chain is given, from the config and the upstream results."""
+from resolution_summary import SPEED_AGREEMENT, measurable
 from study_params import packing_params
 
 
@@ -77,6 +78,19 @@ def joint_extract_static(config, frequency_Hz=None):
 
 def joint_extract_params(static, joint_height_m, c_p):
     return dict(static, joint_height_m=joint_height_m, c_p_m_s=c_p)
+
+
+def measured_shear_speed(speed, path):
+    """c_s (m/s) of an intact S run's speed estimate (extract-waves mode speed), which gives the
+    fit its Z_s = rho c_s: refused, naming the file, when its cross-correlation and peak
+    arrivals disagree by more than the resolution study allows (SPEED_AGREEMENT), as they do
+    when the correlation locks on a coda instead of the pulse."""
+    c_xcorr, c_peak = float(speed["speed_xcorr_m_s"]), float(speed["speed_peak_m_s"])
+    if not measurable(c_xcorr, c_peak):
+        raise ValueError(f"{path}: speed_xcorr_m_s = {c_xcorr:.6g} m/s and speed_peak_m_s = "
+                         f"{c_peak:.6g} m/s disagree; allowed: within {100 * SPEED_AGREEMENT:g} %"
+                         " of each other, or the S speed behind Z_s is not defined")
+    return c_xcorr
 
 
 def joint_shear_extract_params(static, joint_height_m, c_s):

@@ -11,6 +11,7 @@
 #   joint_shear_summary  K_s beside K_n and the static K_s,inc (compress's shear probe), into
 #                        the results DB (stage "joint_shear_summary").
 # Included after joint.smk (JOINT_*, joint_speeds) and before database.smk.
+import joint_params
 import joint_shear_summary
 
 SHEAR_ON = JOINT_ON and JOINT.get("shear_waves", {}).get("enabled", True)
@@ -33,7 +34,7 @@ def joint_shear_outputs():
 
 def measured_c_s(path):
     with open(path) as handle:
-        return float(json.load(handle)["speed_xcorr_m_s"])
+        return joint_params.measured_shear_speed(json.load(handle), path)
 
 
 rule joint_shear_inject:

@@ -95,3 +95,12 @@ def test_figure_is_drawn(name, tmp_path):
     subprocess.run([sys.executable, REPO / "pipeline" / "figures" / f"{name}.py", "--joint-dir",
                     joint, "--summary", path, "--out", out], check=True)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_s_speed_whose_two_arrivals_disagree_is_refused():
+    import joint_params
+    assert joint_params.measured_shear_speed(
+        {"speed_xcorr_m_s": 2490.0, "speed_peak_m_s": 2480.0}, "s.json") == 2490.0
+    with pytest.raises(ValueError, match=r"s\.json: speed_xcorr_m_s = 1600 m/s .* within 5 %"):
+        joint_params.measured_shear_speed({"speed_xcorr_m_s": 1600.0, "speed_peak_m_s": 2480.0},
+                                          "s.json")
