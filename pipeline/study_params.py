@@ -120,12 +120,13 @@ def inject_static_params(config, case, frequency_Hz):
     }
 
 
-def inject_params(static, packing_report):
+def inject_params(static, packing_report, polarization="P"):
     """Resolved dynamic-inject parameters: the static part plus what the packing reported.
 
     The absorbing P speed is the packing's own analytic c_p so that the
     boundary and the lattice agree on the impedance; the duration lets the
-    whole wavelet pass the top section once (2 t0 + factor * transit time).
+    whole wavelet pass the top section once (2 t0 + factor * transit time), at c_s for an
+    S wave (polarization "S", shear_resolution.smk; a P run's parameters have no such key).
     """
     pack = static["packing"]
     if "absorb_cp_m_s" in packing_report:
@@ -137,9 +138,10 @@ def inject_params(static, packing_report):
         _, c_s = analytic_speeds_m_s(pack["kind"], pack["kn_N_per_m"], pack["ks_N_per_m"],
                                      pack["rho_ball_kg_m3"])
     f = static["frequency_Hz"]
+    c = c_s if polarization == "S" else c_p
     duration_s = (2 * static["shift_periods"] / f
-                  + static["duration_height_factor"] * static["height_m"] / c_p)
-    return {
+                  + static["duration_height_factor"] * static["height_m"] / c)
+    params = {
         "frequency_Hz": f,
         "amplitude_m_s": static["amplitude_m_s"],
         "shift_periods": static["shift_periods"],
@@ -151,6 +153,9 @@ def inject_params(static, packing_report):
         "absorb_cs_m_s": c_s,
         "record_every": static["record_every"],
     }
+    if polarization == "S":
+        params["polarization"] = "S"
+    return params
 
 
 def calibration_static_params(config, case):
@@ -189,17 +194,6 @@ def calibration_speeds(config, case, calibration_waves):
             {"name": "c_p_guess", "value": pack["c_p_guess_m_s"], "unit": "m/s"},
         ],
     }
-
-
-def shear_inject_params(static, packing_report):
-    """The S run of a resolution-study packing: inject_params with polarization S, its record
-    long enough for the pulse to pass the top section at the shear dashpot's c_s."""
-    p = inject_params(static, packing_report)
-    f = static["frequency_Hz"]
-    p["duration_s"] = (2 * static["shift_periods"] / f
-                       + static["duration_height_factor"] * static["height_m"] / p["absorb_cs_m_s"])
-    p["polarization"] = "S"
-    return p
 
 
 def extract_params(config):

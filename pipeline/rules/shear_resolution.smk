@@ -34,7 +34,7 @@ rule inject_s:
             report = json.load(handle)
         stage_runner.run_stage(
             stage="inject_s", case=f"{wildcards.case}/{wildcards.freq}", executable=input.exe,
-            params=study_params.shear_inject_params(params.static, report),
+            params=study_params.inject_params(params.static, report, polarization="S"),
             params_path=output.params, run_path=output.run, log_path=log[0],
             metrics_json=output.summary, repo_dir=REPO, threads=threads,
             args=["--state", input.state, "--traces", output.traces,
