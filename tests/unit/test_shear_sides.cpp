@@ -122,6 +122,9 @@ double probe_over_affine(int width_balls) {
   const auto without = bpm::shear_probe_boundaries(loads, 1e6, 0.0);
   double T = 0.0;  // N, what the shear stress adds to the balls' x loads
   for (std::size_t k = 0; k < set.balls.size(); ++k) T += set.balls[k].load_x - without.balls[k].load_x;
+  // Eq. 5 on equal disks: the top's loads sum to the stress times the strip's width
+  EXPECT_NEAR(T / (cp.probe_stress * bpm::bounding_box(m.particles).width() * bpm::kThickness), 1.0,
+              1e-12);
   double expected = 0.0;  // offset of the upper gauge row over the lower one per +dtau
   for (int row = 15; row < 31; ++row)
     expected += 4 * T / (contacts_across(m, row_y(m, row)) * (kKn + kKs));
