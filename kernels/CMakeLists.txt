@@ -21,6 +21,16 @@ list(APPEND bpm_sources ${loose_sources})
 list(APPEND BPM_PRIVATE_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(BPM_PRIVATE_INCLUDE_DIRS ${BPM_PRIVATE_INCLUDE_DIRS} PARENT_SCOPE)
 add_library(bpm ${bpm_sources})
+# A unity build: the sources are compiled in batches of up to 12 files, so the
+# template code they share (nlohmann-json, Eigen, the laws' variant) is
+# generated once per batch instead of once per file; the library's build
+# takes about half the CPU time. Batching lets the compiler inline across
+# files, and a multiply-add fused across two files rounds differently: the
+# analysis layer's results changed in their last bits, so its files stay
+# units of their own, and every output keeps its bits (docs/build.md).
+set_target_properties(bpm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+file(GLOB analysis_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/*.cpp)
+set_source_files_properties(${analysis_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(bpm PUBLIC include PRIVATE ${BPM_PRIVATE_INCLUDE_DIRS})
 target_link_libraries(bpm PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::FFTW3)
 

@@ -68,6 +68,8 @@ Box bounding_box(const Particles& p);
 // w: exact for a disk wholly inside or outside, else by the midpoint rule
 // over 256 strips (relative error below 1e-4 of pi r^2).
 double disk_area_in(const Box& w, double x, double y, double r);
+// The mean of a per-ball value v over `balls`, summed in their order; 0 for none.
+double mean_over(const std::vector<double>& v, const std::vector<std::uint32_t>& balls);
 // Index of the ball whose centre is nearest to (x, y) m; 0 for an empty set.
 std::uint32_t nearest_ball(const Particles& p, double x, double y);
 

@@ -12,6 +12,7 @@ namespace bpm {
 
 inline constexpr double kThickness = 1.0;  // m, out-of-plane disk thickness
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;  // exact: doubling keeps every bit
 // Per-contact history slots beyond the shear force, for the laws that carry
 // more (the parallel bond: its normal force, shear force and moment).
 inline constexpr int kBondSlots = 3;

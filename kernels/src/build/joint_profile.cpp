@@ -12,8 +12,6 @@ namespace bpm {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 // Uniform in [0, 1) from the top 53 bits of one draw. std distributions are
 // not specified bit for bit and differ between standard libraries; this is.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

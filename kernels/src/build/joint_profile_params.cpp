@@ -9,8 +9,6 @@ namespace bpm {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 // A non-empty list of numbers in (0, hi]; the message names key[k].
 std::vector<double> positive_list(const json& j, const std::string& key, double hi) {
   const auto values = require_number_list(j, key, -kInf, kInf);

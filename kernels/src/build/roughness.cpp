@@ -10,10 +10,6 @@
 
 namespace bpm {
 
-namespace {
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-}
-
 // The sums run in this order, term by term, as the joint cut's report has
 // always computed them: its numbers stay the same to the last bit.
 double rms_height(const std::vector<double>& z_m) {

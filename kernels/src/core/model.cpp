@@ -161,6 +161,12 @@ void scale_densities(Model& m, double dt) {
   }
 }
 
+double mean_over(const std::vector<double>& v, const std::vector<std::uint32_t>& balls) {
+  double s = 0.0;
+  for (auto i : balls) s += v[i];
+  return balls.empty() ? 0.0 : s / static_cast<double>(balls.size());
+}
+
 double kinetic_energy(const Particles& p) {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)

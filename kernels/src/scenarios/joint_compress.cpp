@@ -63,18 +63,8 @@ bool JointCompressParams::is_required(double stress) const {
   return false;
 }
 
-namespace {
-
-double mean_of(const std::vector<double>& coordinate, const std::vector<std::uint32_t>& balls) {
-  double s = 0.0;
-  for (auto i : balls) s += coordinate[i];
-  return s / static_cast<double>(balls.size());
-}
-
-}  // namespace
-
 double mean_y(const Model& m, const std::vector<std::uint32_t>& balls) {
-  return mean_of(m.particles.y, balls);
+  return mean_over(m.particles.y, balls);
 }
 
 double gauge_length(const Model& m) {
@@ -84,8 +74,8 @@ double gauge_length(const Model& m) {
 
 double gauge_shear(const Model& m) {
   if (!m.groups.has("gauge_upper") || !m.groups.has("gauge_lower")) return 0.0;
-  return mean_of(m.particles.x, m.members("gauge_upper")) -
-         mean_of(m.particles.x, m.members("gauge_lower"));
+  return mean_over(m.particles.x, m.members("gauge_upper")) -
+         mean_over(m.particles.x, m.members("gauge_lower"));
 }
 
 // the scale of the equilibrium measure under load (RelaxSettings::reference_force)

@@ -31,12 +31,6 @@ struct StripMeans {
   double top_y, bottom_y, left_x, right_x;
 };
 
-double mean_of(const std::vector<double>& v, const std::vector<std::uint32_t>& idx) {
-  double s = 0.0;
-  for (auto i : idx) s += v[i];
-  return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
-}
-
 // lateral strip balls that are not also in the top or bottom strip
 std::vector<std::uint32_t> lateral_only(const Model& m, const std::string& side) {
   const GroupMask tb = m.groups.bit("top") | m.groups.bit("bottom");
@@ -56,8 +50,8 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
   if (left.empty() || right.empty())
     throw InputError("uniaxial test: the lateral strips hold no ball outside the top and bottom strips");
   auto means = [&] {
-    return StripMeans{mean_of(pt.y, top), mean_of(pt.y, bottom), mean_of(pt.x, left),
-                      mean_of(pt.x, right)};
+    return StripMeans{mean_over(pt.y, top), mean_over(pt.y, bottom), mean_over(pt.x, left),
+                      mean_over(pt.x, right)};
   };
   const StripMeans m0 = means();
   const double bf_top = strip_bf_depth(m, "top", b0.width());
