@@ -31,8 +31,12 @@ add_library(bpm ${bpm_sources})
 set_target_properties(bpm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 file(GLOB analysis_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/*.cpp)
 set_source_files_properties(${analysis_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# CLI11 is most of this file's compile time: on its own it builds beside a batch
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/command_line.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(bpm PUBLIC include PRIVATE ${BPM_PRIVATE_INCLUDE_DIRS})
-target_link_libraries(bpm PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::FFTW3)
+target_link_libraries(bpm PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::FFTW3
+                      PRIVATE CLI11::CLI11)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
@@ -40,7 +44,7 @@ foreach(src ${app_sources})
   get_filename_component(stem ${src} NAME_WE)
   string(REPLACE "_" "-" app ${stem})
   add_executable(${app} ${src})
-  target_link_libraries(${app} PRIVATE bpm CLI11::CLI11)
+  target_link_libraries(${app} PRIVATE bpm)
 endforeach()
 
 find_package(benchmark QUIET)

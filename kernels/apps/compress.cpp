@@ -39,7 +39,7 @@ const Mode& find_mode(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Static compression test of a specimen (modes: uniaxial, joint).", "compress"};
+  bpm::CommandLine app{"Static compression test of a specimen (modes: uniaxial, joint).", "compress"};
   std::string params, state, out_dir;
   app.add_option("--params", params, "parameters (JSON), with 'mode'")->required();
   app.add_option("--state", state, "specimen state file (BPMSTATE)")->required();

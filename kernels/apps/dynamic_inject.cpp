@@ -91,7 +91,7 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Inject a Ricker P or S wave at the bottom strip and record probe sections "
+  bpm::CommandLine app{"Inject a Ricker P or S wave at the bottom strip and record probe sections "
                "(mode \"joint\": across the compressed joint, with an intact reference).",
                "dynamic-inject"};
   std::string params, state, traces, summary, reference_state, reference_traces, snapshots;

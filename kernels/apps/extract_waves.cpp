@@ -110,7 +110,7 @@ bpm::json reflection(const bpm::Traces& t, const bpm::Traces& ref, const bpm::js
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Extract arrival times and wave speed (mode \"speed\"), or the input, reflected "
+  bpm::CommandLine app{"Extract arrival times and wave speed (mode \"speed\"), or the input, reflected "
                "and transmitted waves across a joint (mode \"joint\"), or a boundary's reflection "
                "(mode \"reflection\"), from wave traces.",
                "extract-waves"};

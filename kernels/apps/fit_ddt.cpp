@@ -20,7 +20,7 @@ bpm::JointWaves read_waves(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Fit the DDT joint stiffness to transmitted and reflected spectra.", "fit-ddt"};
+  bpm::CommandLine app{"Fit the DDT joint stiffness to transmitted and reflected spectra.", "fit-ddt"};
   std::string params, waves, out;
   app.add_option("--params", params, "fit parameters (JSON: rho_kg_m3, c_p_m_s or c_s_m_s, band_fraction)")
       ->required();

@@ -70,7 +70,7 @@ void check_wave_timestep(Built& b, const std::optional<double>& dt, const std::s
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Build a particle packing (rectangular or hexagonal lattice, or the BPM).",
+  bpm::CommandLine app{"Build a particle packing (rectangular or hexagonal lattice, or the BPM).",
                "packing"};
   std::string params, out, report;
   app.add_option("--params", params, "parameters (JSON)")->required();
