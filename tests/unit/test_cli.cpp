@@ -28,6 +28,19 @@ TEST(Cli, EveryExecutableAnswersHelp) {
   EXPECT_TRUE(listing(dir.path).empty()) << "--help wrote a file";
 }
 
+// A bad command line (bpm::CommandLine): one line naming the problem and
+// pointing to --help, exit 2, no file, for every executable of the project.
+TEST_F(CliBadInput, EveryExecutableRefusesABadCommandLine) {
+  int checked = 0;
+  for (const auto& exe : executables()) {
+    if (exe.rfind("bench", 0) == 0) continue;  // google-benchmark's own parser
+    expect_bad_input(exe, "", {"--params is required", "(see --help)"});
+    expect_bad_input(exe, "--params", {"--params", "missing", "(see --help)"});
+    ++checked;
+  }
+  EXPECT_GE(checked, 5) << "the five executables of the study";
+}
+
 TEST_F(CliBadInput, PackingMissingParameter) {
   auto j = packing_params();
   j.erase("kn_N_per_m");
