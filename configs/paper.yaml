@@ -145,6 +145,19 @@ joint:
   # S waves at every wave stress: K_s beside the static shear probe (docs/joint_shear.md)
   shear_waves: {enabled: true}
 
+# The roughness study (docs/roughness_study.md): `snakemake --cores 2 roughness`, not in the
+# main job. Self-affine joints of rms height 1 mm between 6 and 90 mm wavelengths (the profile's JRC
+# 9, 13 and 16 from H 0.9, 0.7 and 0.5), matched and with the upper half shifted 2 mm, three
+# seeds each, and the paper's flat cut; each cut into the joint specimen above.
+roughness:
+  hurst: [0.5, 0.7, 0.9]
+  rms_height_m: 1.0e-3
+  longest_wavelength_m: 0.09
+  shortest_wavelength_m: 0.006
+  upper_offsets_m: [0.0, 0.002]
+  seeds: [1, 2, 3]
+  n_increments: 12
+
 # Absorbing top and DDT on linear interfaces of known K (pipeline/rules/verification.smk):
 # narrow columns of the rectangular packing, about a minute on one core.
 verification:

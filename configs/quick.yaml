@@ -43,3 +43,14 @@ joint:
   top_offset_m: 0.003
   snapshot_half_band_m: 0.006
   f_max_Hz: 240000
+
+# The roughness study at the quick joint's size (`snakemake roughness`, the pipeline test):
+# two Hurst exponents, matched and shifted by half a ball diameter, two seeds.
+roughness:
+  hurst: [0.5, 0.9]
+  rms_height_m: 3.0e-4
+  longest_wavelength_m: 0.02
+  shortest_wavelength_m: 0.004
+  upper_offsets_m: [0.0, 0.0007]
+  seeds: [1, 2]
+  n_increments: 4

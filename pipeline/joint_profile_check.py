@@ -77,3 +77,23 @@ def check_joint_profile(config):
             raise ValueError("joint.cut.upper_offset_m shifts a joint.cut.profile, and none is given")
         if not abs(offset) <= width:
             _fail("upper_offset_m", offset, f"[-{width}, {width}], the joint's width")
+
+
+def check_roughness(config):
+    """Raise ValueError naming the key when the roughness study's profiles cannot be cut at the
+    joint's width (docs/roughness_study.md#bad-input); the schema checks H in (0, 1)."""
+    r, width = config["roughness"], config["joint"]["width_m"]
+
+    def fail(key, value, allowed):
+        raise ValueError(f"roughness.{key} = {value} is outside the allowed range ({allowed})")
+
+    longest, shortest = r["longest_wavelength_m"], r["shortest_wavelength_m"]
+    if longest > width:
+        fail("longest_wavelength_m", longest, f"(0, joint.width_m = {width}]")
+    if shortest > longest:
+        fail("shortest_wavelength_m", shortest, f"(0, longest_wavelength_m = {longest}]")
+    if r["rms_height_m"] > width:
+        fail("rms_height_m", r["rms_height_m"], f"(0, joint.width_m = {width}]")
+    for offset in r["upper_offsets_m"]:
+        if not abs(offset) <= width:
+            fail("upper_offsets_m", offset, f"each in [-{width}, {width}], the joint's width")

@@ -272,10 +272,11 @@ def check_consistency(config):
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
     check_joint_profile(config)
+    check_roughness(config)
     check_wave_timestep(config)
 
 
-from joint_profile_check import check_joint_profile  # noqa: E402
+from joint_profile_check import check_joint_profile, check_roughness  # noqa: E402
 from timestep_check import check_wave_timestep  # noqa: E402
 
 # The joint stages' parameters live in joint_params.py, which reads packing_params above; they

@@ -14,17 +14,19 @@ namespace {
 
 struct Mode {
   const char* name;
-  std::function<bpm::json(bpm::Model&, const bpm::json&, const std::string& out_dir)> run;
+  std::function<bpm::json(bpm::Model&, const bpm::json&, const std::string& out_dir,
+                          const std::string& intact_from)>
+      run;
 };
 
 // The table of modes; a new test adds a row here.
 const std::array<Mode, 2> kModes = {{
-    {"uniaxial", [](bpm::Model& m, const bpm::json& j, const std::string&) {
+    {"uniaxial", [](bpm::Model& m, const bpm::json& j, const std::string&, const std::string& intact) {
+       if (!intact.empty()) throw bpm::InputError("--intact-from is for mode \"joint\" only");
        return bpm::run_uniaxial(m, bpm::UniaxialParams::from_json(j));
      }},
-    {"joint", [](bpm::Model& m, const bpm::json& j, const std::string& out_dir) {
-       return bpm::run_joint_compression(m, j, out_dir);
-     }},
+    {"joint", [](bpm::Model& m, const bpm::json& j, const std::string& out_dir,
+                 const std::string& intact) { return bpm::run_joint_compression(m, j, out_dir, intact); }},
 }};
 
 const Mode& find_mode(const std::string& name) {
@@ -40,10 +42,13 @@ const Mode& find_mode(const std::string& name) {
 
 int main(int argc, char** argv) {
   bpm::CommandLine app{"Static compression test of a specimen (modes: uniaxial, joint).", "compress"};
-  std::string params, state, out_dir;
+  std::string params, state, out_dir, intact_from;
   app.add_option("--params", params, "parameters (JSON), with 'mode'")->required();
   app.add_option("--state", state, "specimen state file (BPMSTATE)")->required();
   app.add_option("--out-dir", out_dir, "directory for result.json and state.bin")->required();
+  app.add_option("--intact-from", intact_from,
+                 "joint mode: directory of an earlier joint run whose intact.json (same specimen and "
+                 "schedule) replaces the intact run");
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
     const Mode& mode = find_mode(bpm::require_string(j, "mode"));
@@ -52,7 +57,7 @@ int main(int argc, char** argv) {
     // a refusal removes it again if it made it and it stayed empty
     const bool made = std::filesystem::create_directories(out_dir);
     try {
-      const auto result = mode.run(model, j, out_dir);
+      const auto result = mode.run(model, j, out_dir, intact_from);
       bpm::save_state(out_dir + "/state.bin", model);
       bpm::write_json_atomically(out_dir + "/result.json", result);
     } catch (...) {

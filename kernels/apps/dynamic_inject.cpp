@@ -19,6 +19,7 @@ namespace {
 // Where the joint mode's settled states come from and go (SettledState).
 struct SettledFiles {
   bool from_settled = false;        // --from-settled: the input states are settled ones
+  bool reference_settled = false;   // --reference-settled: the reference state alone is
   std::string joint, reference;     // --settled-state, --settled-reference-state: write them
 };
 
@@ -48,7 +49,7 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
   std::vector<double> heights;
   for (const auto& s : joint_run.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
   auto ref_run = bpm::run_joint_inject(intact, p, probes, heights, {}, true,
-                                       {settled.from_settled, settled.reference});
+                                       {settled.from_settled || settled.reference_settled, settled.reference});
   ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
 
   bpm::save_traces(traces, joint_run.traces);
@@ -113,6 +114,9 @@ int main(int argc, char** argv) {
   app.add_flag("--from-settled", settled.from_settled,
                "joint mode: --state and --reference-state are settled states written by a run "
                "of the same stress: start the pulse at once, with no transition");
+  app.add_flag("--reference-settled", settled.reference_settled,
+               "joint mode: --reference-state alone is a settled state (one intact run shared by "
+               "several joints); --state still goes through the transition");
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
     if (j.contains("mode")) {

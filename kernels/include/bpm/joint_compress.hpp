@@ -143,8 +143,12 @@ std::vector<double> local_fit_tangent(const std::vector<double>& stress,
 // schedule, writes <out_dir>/states/<stress>MPa.bin after every increment
 // (and <out_dir>/states/intact/<stress>MPa.bin, the intact specimen, at the
 // required stresses: the wave runs' unjointed reference), and returns the
-// closure report with the joint report and contact maps.
-json run_joint_compression(Model& m, const json& params, const std::string& out_dir);
+// closure report with the joint report and contact maps. The intact run is
+// saved as <out_dir>/intact.json; with `intact_from` it is not run but read
+// from <intact_from>/intact.json, which must have been made from the same
+// specimen, joint height, gauge and schedule (bpm/joint_intact.hpp).
+json run_joint_compression(Model& m, const json& params, const std::string& out_dir,
+                           const std::string& intact_from = "");
 
 // Force against overlap (both branches) and shear force against shear
 // displacement at one overlap on each branch, by calling the law (Fig. 8).

@@ -8,6 +8,7 @@
 #include "bpm/boundary.hpp"
 #include "bpm/io.hpp"
 #include "bpm/joint.hpp"
+#include "bpm/joint_intact.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
@@ -203,7 +204,8 @@ json joint_law_curve(const JointBilinearLaw& law, double r_min) {
           {"source", "JointBilinearLaw::force evaluated by compress (kernels/include/bpm/laws.hpp)"}};
 }
 
-json run_joint_compression(Model& m, const json& j, const std::string& out_dir) {
+json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
+                           const std::string& intact_from) {
   reject_unknown_keys(j, {"mode", "joint", "compression"}, "compress (joint mode)");
   for (const char* key : {"joint", "compression"})
     if (!j.contains(key) || !j.at(key).is_object())
@@ -223,20 +225,28 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir) 
   add_gauge_bands(m, joint_y, cp);
   add_gauge_bands(intact, joint_y, cp);
   save_state(out_dir + "/jointed.bin", m);
-  std::vector<ProbePoint> intact_probes, joint_probes;
-  const auto reference =
-      compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
-        if (!cp.is_required(pt.stress)) return;
-        save_state(state_path("/states/intact", pt.stress), model);
-        intact_probes.push_back(probe_increment(model, pt.stress, cp));
-      });
+  const json conditions = intact_conditions(intact, joint_y, cp);
+  IntactReference reference;
+  if (!intact_from.empty()) {
+    // another joint's run of the same specimen and schedule (docs/roughness_study.md)
+    reference = load_intact_reference(intact_from, conditions);
+  } else {
+    reference.points =
+        compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
+          if (!cp.is_required(pt.stress)) return;
+          save_state(state_path("/states/intact", pt.stress), model);
+          reference.probes.push_back(probe_increment(model, pt.stress, cp));
+        });
+    save_intact_reference(out_dir, conditions, reference);
+  }
+  std::vector<ProbePoint> joint_probes;
   json maps = json::array();
   const auto points = compress_normal(m, cp, [&](const Model& model, const CompressionPoint& pt) {
     save_state(state_path("/states", pt.stress), model);
     maps.push_back({{"stress_Pa", pt.stress}, {"map", joint_contact_map(model)}});
     if (cp.is_required(pt.stress)) joint_probes.push_back(probe_increment(model, pt.stress, cp));
   });
-  json report = closure_report(points, reference, joint_probes, intact_probes, cp);
+  json report = closure_report(points, reference.points, joint_probes, reference.probes, cp);
   for (const auto& metric : cut["metrics"]) report["metrics"].push_back(metric);
   report["joint"] = cut;
   double r_min = kInf;

@@ -1,0 +1,276 @@
+# The roughness study (docs/roughness_study.md): `snakemake roughness`, not part of `all`.
+# Every joint of roughness.{hurst x upper_offsets_m x seeds}, and the paper's flat cut, is cut
+# into the joint chain's specimen (joint.smk's joint_packing) and measured the same way:
+#   roughness_compress  compress mode joint: the closure curve with its Bandis fit, contacts
+#                       against stress and K_inc at the wave stresses; the flat joint's run is
+#                       the study's one intact run, which the rough joints read (--intact-from);
+#   roughness_inject    per wave stress, the P pulse at joint.frequency_Hz across the joint;
+#                       the rough joints' intact reference starts from the state the flat
+#                       joint's run settled (--reference-settled), so one intact transition
+#                       serves every joint;
+#   roughness_extract, roughness_fit   the joint chain's extraction and DDT fit;
+#   roughness_joint     one joint's summary: roughness measures, Bandis, K_inc, K_T, K_R, the
+#                       contacts and their spacing; one run record per joint in the database;
+#   roughness_database, roughness_figures, roughness_report.
+# Included after joint.smk (its packing, speeds and parameter helpers).
+import roughness_params
+import roughness_summary
+
+ROUGH_DIR = f"{RESULTS}/roughness"
+ROUGH_JOINTS = roughness_params.joint_labels(config)
+ROUGH_ONLY = [j for j in ROUGH_JOINTS if j != roughness_params.FLAT]
+ROUGH_FIGS = ["roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing"]
+
+wildcard_constraints:
+    rjoint="|".join(re.escape(j) for j in ROUGH_JOINTS),
+    rough="|".join(re.escape(j) for j in ROUGH_ONLY) or "NONE",
+
+
+def roughness_run(stage, exe, params, output, log, threads, case, args):
+    stage_runner.run_stage(
+        stage=stage, case=case, executable=exe, params=params, params_path=output.params,
+        run_path=output.run, log_path=log, metrics_json=output[0], repo_dir=REPO,
+        threads=threads, args=args)
+
+
+def roughness_compress_outputs(joint, intact):
+    d = f"{ROUGH_DIR}/compress/{joint}"
+    out = {"result": f"{d}/result.json", "params": f"{d}/params.json", "run": f"{d}/run.json",
+           "states": [f"{d}/states/{s}MPa.bin" for s in JOINT_STRESS]}
+    if intact:
+        out["intact"] = f"{d}/intact.json"
+        out["intact_states"] = [f"{d}/states/intact/{s}MPa.bin" for s in JOINT_STRESS]
+    return out
+
+
+rule roughness_compress_flat:
+    input:
+        exe=os.path.join(BIN, "compress"),
+        state=f"{JOINT_DIR}/packing/state.bin",
+    output:
+        **roughness_compress_outputs(roughness_params.FLAT, intact=True),
+    log:
+        f"{ROUGH_DIR}/compress/flat/log",
+    params:
+        resolved=lambda w: roughness_params.compress_params(config, roughness_params.FLAT),
+    threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    run:
+        roughness_run("roughness_compress", input.exe, params.resolved, output, log[0], threads,
+                      "flat", ["--state", input.state, "--out-dir", os.path.dirname(output.result)])
+
+
+rule roughness_compress:
+    input:
+        exe=os.path.join(BIN, "compress"),
+        state=f"{JOINT_DIR}/packing/state.bin",
+        intact=f"{ROUGH_DIR}/compress/flat/intact.json",
+    output:
+        **roughness_compress_outputs("{rough}", intact=False),
+    log:
+        f"{ROUGH_DIR}/compress/{{rough}}/log",
+    params:
+        resolved=lambda w: roughness_params.compress_params(config, w.rough),
+    threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    run:
+        roughness_run("roughness_compress", input.exe, params.resolved, output, log[0], threads,
+                      wildcards.rough,
+                      ["--state", input.state, "--out-dir", os.path.dirname(output.result),
+                       "--intact-from", os.path.dirname(input.intact)])
+
+
+def roughness_inject_outputs(joint, settled):
+    d = f"{ROUGH_DIR}/inject/{joint}/{{jstress}}"
+    out = {name: f"{d}/{name}.{ext}" for name, ext in
+           (("summary", "json"), ("traces", "bin"), ("reference", "bin"), ("snapshots", "json"),
+            ("params", "json"), ("run", "json"))}
+    if settled:
+        out["settled_reference"] = f"{d}/settled_reference.bin"
+    return out
+
+
+def roughness_inject_run(input, output, params, log, threads, joint, stress, extra):
+    c_p, c_s, source = joint_speeds(list(input.speeds))
+    p = study_params.joint_inject_params(params.static, c_p, c_s)
+    roughness_run("roughness_inject", input.exe, p, output, log, threads, f"{joint}/{stress}",
+                  ["--state", input.state, "--reference-state", input.reference,
+                   "--traces", output.traces, "--reference-traces", output.reference,
+                   "--snapshots", output.snapshots, "--summary", output.summary, *extra])
+
+
+# the flat joint's run settles the intact reference and keeps it for the rough joints' runs
+rule roughness_inject_flat:
+    input:
+        exe=os.path.join(BIN, "dynamic-inject"),
+        state=f"{ROUGH_DIR}/compress/flat/states/{{jstress}}MPa.bin",
+        reference=f"{ROUGH_DIR}/compress/flat/states/intact/{{jstress}}MPa.bin",
+        speeds=joint_speeds_input,
+    output:
+        **roughness_inject_outputs(roughness_params.FLAT, settled=True),
+    log:
+        f"{ROUGH_DIR}/inject/flat/{{jstress}}/log",
+    params:
+        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    run:
+        roughness_inject_run(input, output, params, log[0], threads, "flat", wildcards.jstress,
+                             ["--settled-reference-state", output.settled_reference])
+
+
+rule roughness_inject:
+    input:
+        exe=os.path.join(BIN, "dynamic-inject"),
+        state=f"{ROUGH_DIR}/compress/{{rough}}/states/{{jstress}}MPa.bin",
+        reference=f"{ROUGH_DIR}/inject/flat/{{jstress}}/settled_reference.bin",
+        speeds=joint_speeds_input,
+    output:
+        **roughness_inject_outputs("{rough}", settled=False),
+    log:
+        f"{ROUGH_DIR}/inject/{{rough}}/{{jstress}}/log",
+    params:
+        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    run:
+        roughness_inject_run(input, output, params, log[0], threads, wildcards.rough,
+                             wildcards.jstress, ["--reference-settled"])
+
+
+rule roughness_extract:
+    input:
+        exe=os.path.join(BIN, "extract-waves"),
+        traces=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/traces.bin",
+        reference=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/reference.bin",
+        summary=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/summary.json",
+        inject_params=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/params.json",
+    output:
+        waves=f"{ROUGH_DIR}/waves/{{rjoint}}/{{jstress}}/waves.json",
+        params=f"{ROUGH_DIR}/waves/{{rjoint}}/{{jstress}}/params.json",
+        run=f"{ROUGH_DIR}/waves/{{rjoint}}/{{jstress}}/run.json",
+    log:
+        f"{ROUGH_DIR}/waves/{{rjoint}}/{{jstress}}/log",
+    params:
+        static=lambda w: study_params.joint_extract_static(config),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    run:
+        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
+        p = study_params.joint_extract_params(params.static, summary["joint_height_m"],
+                                              ip["absorb_cp_m_s"])
+        roughness_run("roughness_waves", input.exe, p, output, log[0], threads,
+                      f"{wildcards.rjoint}/{wildcards.jstress}",
+                      ["--traces", input.traces, "--reference", input.reference,
+                       "--out", output.waves])
+
+
+rule roughness_fit:
+    input:
+        exe=os.path.join(BIN, "fit-ddt"),
+        waves=f"{ROUGH_DIR}/waves/{{rjoint}}/{{jstress}}/waves.json",
+        summary=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/summary.json",
+        inject_params=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/params.json",
+    output:
+        ddt=f"{ROUGH_DIR}/ddt/{{rjoint}}/{{jstress}}/ddt.json",
+        params=f"{ROUGH_DIR}/ddt/{{rjoint}}/{{jstress}}/params.json",
+        run=f"{ROUGH_DIR}/ddt/{{rjoint}}/{{jstress}}/run.json",
+    log:
+        f"{ROUGH_DIR}/ddt/{{rjoint}}/{{jstress}}/log",
+    params:
+        band_fraction=JOINT["band_fraction"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    run:
+        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
+        p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
+             "band_fraction": params.band_fraction}
+        roughness_run("roughness_ddt", input.exe, p, output, log[0], threads,
+                      f"{wildcards.rjoint}/{wildcards.jstress}",
+                      ["--waves", input.waves, "--out", output.ddt])
+
+
+rule roughness_joint:
+    input:
+        compress=f"{ROUGH_DIR}/compress/{{rjoint}}/result.json",
+        ddt=expand(f"{ROUGH_DIR}/ddt/{{{{rjoint}}}}/{{s}}/ddt.json", s=JOINT_STRESS),
+        waves=expand(f"{ROUGH_DIR}/waves/{{{{rjoint}}}}/{{s}}/waves.json", s=JOINT_STRESS),
+        speeds=joint_speeds_input,
+        script=os.path.join(REPO, "pipeline/roughness_summary.py"),
+    output:
+        summary=f"{ROUGH_DIR}/joints/{{rjoint}}/summary.json",
+        run=f"{ROUGH_DIR}/joints/{{rjoint}}/run.json",
+    run:
+        start = time.monotonic()
+        load = lambda path: json.load(open(path))
+        s = roughness_summary.joint_summary(
+            roughness_params.joint_of(config, wildcards.rjoint), JOINT["stresses_Pa"],
+            load(input.compress), [load(p) for p in input.ddt], [load(p) for p in input.waves],
+            c_p=joint_speeds(list(input.speeds))[0], frequency_Hz=JOINT["frequency_Hz"],
+            width_m=JOINT["width_m"])
+        stage_runner.write_json_atomic(output.summary, s)
+        params = roughness_params.compress_params(config, wildcards.rjoint)
+        stage_runner.write_json_atomic(output.run, {
+            "stage": "roughness_joint", "case": wildcards.rjoint, "params": params,
+            "param_hash": stage_runner.param_hash(params), "git_rev": stage_runner.git_rev(REPO),
+            "wall_time_s": time.monotonic() - start, "status": "ok", "metrics": s["metrics"]})
+
+
+rule roughness_database:
+    input:
+        tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
+        helpers=os.path.join(REPO, "pipeline/db_query.py"),
+        runs=expand(f"{ROUGH_DIR}/joints/{{j}}/run.json", j=ROUGH_JOINTS),
+    output:
+        f"{ROUGH_DIR}/results.sqlite",
+    log:
+        f"{ROUGH_DIR}/results.sqlite.log",
+    shell:
+        "{input.tool} ingest --db {output} {input.runs} 2> {log}"
+
+
+rule roughness_figure:
+    input:
+        summaries=expand(f"{ROUGH_DIR}/joints/{{j}}/summary.json", j=ROUGH_JOINTS),
+        script=os.path.join(REPO, "pipeline/figures/{rfig}.py"),
+    output:
+        f"{ROUGH_DIR}/figures/{{rfig}}.png",
+    log:
+        f"{ROUGH_DIR}/figures/{{rfig}}.log",
+    wildcard_constraints:
+        rfig="|".join(ROUGH_FIGS),
+    shell:
+        "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
+
+
+rule roughness_report:
+    input:
+        summaries=expand(f"{ROUGH_DIR}/joints/{{j}}/summary.json", j=ROUGH_JOINTS),
+        figures=expand(f"{ROUGH_DIR}/figures/{{f}}.png", f=ROUGH_FIGS),
+        db=f"{ROUGH_DIR}/results.sqlite",
+        script=os.path.join(REPO, "pipeline/report_roughness.py"),
+    output:
+        f"{ROUGH_DIR}/report.md",
+    log:
+        f"{ROUGH_DIR}/report.log",
+    shell:
+        "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
+
+
+rule roughness:
+    input:
+        f"{ROUGH_DIR}/report.md",

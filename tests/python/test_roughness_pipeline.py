@@ -1,0 +1,53 @@
+"""The roughness study end to end on the quick config (`snakemake roughness`,
+docs/roughness_study.md): every joint is a run in its own database, the two figures and the
+report are written, the shared intact run is the flat joint's, and the study is not part of
+the default target."""
+import json
+import sqlite3
+
+import yaml
+
+import roughness_params
+from conftest import NOTHING_TO_DO, REPO, run_snakemake
+
+QUICK = REPO / "configs" / "quick.yaml"
+
+
+def quick_config():
+    paper = yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
+    quick = yaml.safe_load(QUICK.read_text())
+    for key, value in quick.items():
+        if isinstance(value, dict) and isinstance(paper.get(key), dict):
+            paper[key].update(value)
+        else:
+            paper[key] = value
+    return paper
+
+
+def test_default_target_does_not_plan_the_roughness_study(tmp_path):
+    plan = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
+    assert "roughness_compress" not in plan.stdout
+
+
+def test_quick_roughness_study_with_real_executables(tmp_path):
+    run_snakemake(tmp_path, "roughness", "--cores", "2", "--configfile", QUICK, timeout=900)
+    root = tmp_path / "results" / "quick" / "roughness"
+    labels = roughness_params.joint_labels(quick_config())
+    con = sqlite3.connect(root / "results.sqlite")
+    cases = sorted(c for (c,) in con.execute("SELECT case_name FROM runs WHERE stage = 'roughness_joint'"))
+    assert cases == sorted(labels)
+    for name in ("roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing"):
+        assert (root / "figures" / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    report = (root / "report.md").read_text()
+    assert "Contact-spacing test" in report and "Spread over seeds" in report
+    # one intact run: only the flat joint keeps intact states and intact.json
+    assert (root / "compress" / "flat" / "intact.json").exists()
+    for label in labels[1:]:
+        assert not (root / "compress" / label / "intact.json").exists()
+        s = json.loads((root / "joints" / label / "summary.json").read_text())
+        # the ball surface's Z2 beside the profile's, at every sampling interval
+        for row in s["roughness"]["by_spacing"]:
+            assert row["lower_balls_z2"] > 0 and row["lower_input_z2"] > 0
+        assert s["bandis"]["K_ni_Pa_per_m"] > 0 and s["bandis"]["V_m_m"] > 0
+    again = run_snakemake(tmp_path, "roughness", "-n", "--cores", "2", "--configfile", QUICK)
+    assert NOTHING_TO_DO in again.stdout + again.stderr
