@@ -27,11 +27,19 @@ def _check_self_affine(profile, width):
     for key in ("hurst", "rms_height_m", "longest_wavelength_m", "shortest_wavelength_m", "seed"):
         if key not in profile:
             raise ValueError(f"joint.cut.profile.{key} is required for kind self_affine")
-    longest, shortest = profile["longest_wavelength_m"], profile["shortest_wavelength_m"]
+    _check_band("joint.cut.profile", profile, width)
+
+
+def _check_band(where, keys, width):
+    """A self-affine band's cut-offs: the longest at most the width, the shortest below it."""
+    longest, shortest = keys["longest_wavelength_m"], keys["shortest_wavelength_m"]
+    allowed = "is outside the allowed range"
     if longest > width:
-        _fail("profile.longest_wavelength_m", longest, f"(0, joint.width_m = {width}]")
+        raise ValueError(f"{where}.longest_wavelength_m = {longest} {allowed} "
+                         f"((0, joint.width_m = {width}])")
     if shortest > longest:
-        _fail("profile.shortest_wavelength_m", shortest, f"at most longest_wavelength_m = {longest}")
+        raise ValueError(f"{where}.shortest_wavelength_m = {shortest} {allowed} "
+                         f"(at most longest_wavelength_m = {longest})")
 
 
 def _check_file(profile, width):
@@ -87,11 +95,7 @@ def check_roughness(config):
     def fail(key, value, allowed):
         raise ValueError(f"roughness.{key} = {value} is outside the allowed range ({allowed})")
 
-    longest, shortest = r["longest_wavelength_m"], r["shortest_wavelength_m"]
-    if longest > width:
-        fail("longest_wavelength_m", longest, f"(0, joint.width_m = {width}]")
-    if shortest > longest:
-        fail("shortest_wavelength_m", shortest, f"(0, longest_wavelength_m = {longest}]")
+    _check_band("roughness", r, width)
     if r["rms_height_m"] > width:
         fail("rms_height_m", r["rms_height_m"], f"(0, joint.width_m = {width}]")
     for offset in r["upper_offsets_m"]:

@@ -95,15 +95,23 @@ def stress_table(summaries):
 
 
 def ranks(values):
+    """Ranks from 0, ties sharing their mean rank (many joints share a contact count), so that
+    the correlation does not depend on the order of the joints."""
     order = sorted(range(len(values)), key=lambda k: values[k])
     r = [0.0] * len(values)
-    for rank, k in enumerate(order):
-        r[k] = float(rank)
+    start = 0
+    while start < len(order):
+        end = start
+        while end + 1 < len(order) and values[order[end + 1]] == values[order[start]]:
+            end += 1
+        for k in order[start:end + 1]:
+            r[k] = 0.5 * (start + end)
+        start = end + 1
     return r
 
 
 def spearman(xs, ys):
-    """Spearman's rank correlation (no tie correction); None for fewer than three points."""
+    """Spearman's rank correlation: Pearson's of the ranks; None for fewer than three points."""
     if len(xs) < 3:
         return None
     rx, ry = ranks(xs), ranks(ys)
@@ -114,21 +122,32 @@ def spearman(xs, ys):
 
 
 def spacing_test(summaries):
-    pts = [(r["wavelength_over_spacing"], r["K_T_over_K_inc"])
+    pts = [(r["wavelength_over_spacing"], r["K_T_over_K_inc"], r["stress_Pa"])
            for s in summaries for r in s["stresses"]
            if r["wavelength_over_spacing"] and r["K_T_over_K_inc"]]
     if not pts:
         return ["No joint and stress has both λ / spacing and K_T / K_inc: the test cannot be made."]
     rho = spearman([p[0] for p in pts], [p[1] for p in pts])
-    lo = [y for x, y in pts if x < 20]
-    hi = [y for x, y in pts if x >= 20]
+    lo = [p[1] for p in pts if p[0] < 20]
+    hi = [p[1] for p in pts if p[0] >= 20]
     med = lambda ys: sorted(ys)[len(ys) // 2] if ys else None
-    return [f"{len(pts)} points (joints × stresses). Spearman's rank correlation of K_T / K_inc "
-            f"with λ / spacing: {fmt(rho)}. Median K_T / K_inc where λ / spacing < 20: "
-            f"{fmt(med(lo))} ({len(lo)} points); where ≥ 20: {fmt(med(hi))} ({len(hi)} points).",
-            "The hypothesis predicts a positive correlation, with the ratio nearer 1 at large "
-            "λ / spacing; the sign and size above are what this study measured, not a verdict "
-            "fitted to it."]
+    out = [f"{len(pts)} points (joints × stresses). Spearman's rank correlation of K_T / K_inc "
+           f"with λ / spacing: {fmt(rho)}. Median K_T / K_inc where λ / spacing < 20: "
+           f"{fmt(med(lo))} ({len(lo)} points); where ≥ 20: {fmt(med(hi))} ({len(hi)} points).",
+           "",
+           "The contact count rises with stress, so the pooled correlation mixes the spacing "
+           "with the stress. At one stress the joints differ in their contacts only:",
+           "", "| stress (MPa) | joints | λ / spacing | K_T / K_inc | Spearman |",
+           "|---|---|---|---|---|"]
+    for stress in sorted({p[2] for p in pts}):
+        at = [p for p in pts if p[2] == stress]
+        xs, ys = [p[0] for p in at], [p[1] for p in at]
+        out.append(f"| {stress / 1e6:g} | {len(at)} | {min(xs):.3g}–{max(xs):.3g} | "
+                   f"{min(ys):.3g}–{max(ys):.3g} | {fmt(spearman(xs, ys))} |")
+    out += ["", "The hypothesis predicts a positive correlation, with the ratio nearer 1 at "
+            "large λ / spacing; the signs and sizes above are what this study measured, not a "
+            "verdict fitted to them."]
+    return out
 
 
 def stage_times(root):
@@ -155,6 +174,8 @@ def report(summaries, root):
              "![K_ni and V_m against JRC](figures/roughness_bandis_vs_jrc.png)", "",
              "![K_T / K_inc against wavelength over contact spacing]"
              "(figures/roughness_stiffness_vs_spacing.png)", "",
+             "![Active contacts against stress](figures/roughness_contacts_vs_stress.png)", "",
+             "![Closure curves and Bandis fits](figures/roughness_closure.png)", "",
              "## Contact-spacing test", "", *spacing_test(summaries), "",
              "## Spread over seeds (mean, least–greatest)", "", *group_table(summaries), "",
              "## Joints", "", *joint_table(summaries), "",

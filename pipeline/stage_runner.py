@@ -29,6 +29,9 @@ def write_text_atomic(path, text):
     try:
         with os.fdopen(fd, "w") as handle:
             handle.write(text)
+        mask = os.umask(0)  # mkstemp's 0600 would hide the file from the others
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

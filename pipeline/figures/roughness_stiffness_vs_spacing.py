@@ -6,14 +6,15 @@ the displacement-discontinuity model sees the joint as one spring of stiffness K
 wavelength spans many contacts, so K_T / K_inc should tend to 1 as lambda / s grows and fall
 below it where the wavelength is a few contact spacings. Each point is one joint at one wave
 stress (the active contacts' mean spacing s = width / contacts at that state); colour is the
-stress, marker the upper offset, open markers the flat cut. The line is the median over each
+stress, marker the upper offset, open markers the flat cut. Stress and contact count rise
+together, so the colours show how much of any trend is the stress's own. The line is the median over each
 decade's third of lambda / s, with the band between its quartiles: the spread over seeds and
 joints.
 """
 import math
 
 from roughness_data import OFFSET_MARKERS, groups, offsets, refuse, summaries_args
-from joint_compress_data import run, save
+from joint_compress_data import plain_ticks, run, save
 
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -66,6 +67,8 @@ def main():
                 label=f"offset {o * 1e3:g} mm")
     ax.axhline(1.0, color="k", lw=0.7, ls=":")
     ax.set_xscale("log")
+    plain_ticks(ax.xaxis, [v for v in (2, 3, 5, 10, 20, 30, 50, 100, 200, 300, 500)
+                           if min(p[0] for p in pts) / 1.5 <= v <= max(p[0] for p in pts) * 1.5])
     ax.set_xlabel("wavelength / mean spacing of active joint contacts")
     ax.set_ylabel("K_T / K_inc")
     ax.set_title("Dynamic over static stiffness against contact spacing (all joints)")

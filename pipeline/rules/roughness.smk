@@ -19,7 +19,8 @@ import roughness_summary
 ROUGH_DIR = f"{RESULTS}/roughness"
 ROUGH_JOINTS = roughness_params.joint_labels(config)
 ROUGH_ONLY = [j for j in ROUGH_JOINTS if j != roughness_params.FLAT]
-ROUGH_FIGS = ["roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing"]
+ROUGH_FIGS = ["roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing",
+              "roughness_contacts_vs_stress", "roughness_closure"]
 
 wildcard_constraints:
     rjoint="|".join(re.escape(j) for j in ROUGH_JOINTS),

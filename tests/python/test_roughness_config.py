@@ -49,7 +49,7 @@ def test_schema_refuses_hurst_outside_0_1(hurst):
     ({"longest_wavelength_m": 0.2},
      "roughness.longest_wavelength_m = 0.2 is outside the allowed range ((0, joint.width_m = 0.09])"),
     ({"shortest_wavelength_m": 0.05, "longest_wavelength_m": 0.04},
-     "roughness.shortest_wavelength_m = 0.05 is outside the allowed range ((0, longest_wavelength_m = 0.04])"),
+     "roughness.shortest_wavelength_m = 0.05 is outside the allowed range (at most longest_wavelength_m = 0.04)"),
     ({"upper_offsets_m": [0.0, 0.1]},
      "roughness.upper_offsets_m = 0.1 is outside the allowed range (each in [-0.09, 0.09]"),
     ({"upper_offsets_m": [-0.095]}, "roughness.upper_offsets_m = -0.095"),

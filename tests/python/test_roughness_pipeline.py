@@ -36,7 +36,8 @@ def test_quick_roughness_study_with_real_executables(tmp_path):
     con = sqlite3.connect(root / "results.sqlite")
     cases = sorted(c for (c,) in con.execute("SELECT case_name FROM runs WHERE stage = 'roughness_joint'"))
     assert cases == sorted(labels)
-    for name in ("roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing"):
+    for name in ("roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing",
+                 "roughness_contacts_vs_stress", "roughness_closure"):
         assert (root / "figures" / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     report = (root / "report.md").read_text()
     assert "Contact-spacing test" in report and "Spread over seeds" in report
