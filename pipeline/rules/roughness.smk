@@ -215,6 +215,9 @@ rule roughness_joint:
     output:
         summary=f"{ROUGH_DIR}/joints/{{rjoint}}/summary.json",
         run=f"{ROUGH_DIR}/joints/{{rjoint}}/run.json",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     run:
         start = time.monotonic()
         load = lambda path: json.load(open(path))
@@ -240,6 +243,9 @@ rule roughness_database:
         f"{ROUGH_DIR}/results.sqlite",
     log:
         f"{ROUGH_DIR}/results.sqlite.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         "{input.tool} ingest --db {output} {input.runs} 2> {log}"
 
@@ -249,11 +255,15 @@ rule roughness_figure:
         summaries=expand(f"{ROUGH_DIR}/joints/{{j}}/summary.json", j=ROUGH_JOINTS),
         script=os.path.join(REPO, "pipeline/figures/{rfig}.py"),
     output:
-        f"{ROUGH_DIR}/figures/{{rfig}}.png",
+        report(f"{ROUGH_DIR}/figures/{{rfig}}.png", caption="../report/roughness_figure.rst",
+               category="Roughness study"),
     log:
         f"{ROUGH_DIR}/figures/{{rfig}}.log",
     wildcard_constraints:
         rfig="|".join(ROUGH_FIGS),
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
 
@@ -268,6 +278,9 @@ rule roughness_report:
         f"{ROUGH_DIR}/report.md",
     log:
         f"{ROUGH_DIR}/report.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
 

@@ -66,6 +66,16 @@ TEST(JointIntact, ReferenceOfAnotherScheduleOrSpecimenIsRefused) {
     EXPECT_NE(std::string(e.what()).find("stresses_Pa"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("intact.json"), std::string::npos) << e.what();
   }
+  // relaxed another way: the intact path differs too
+  auto damped = params(4);
+  damped["compression"]["damping"] = 0.5;
+  auto d = rock();
+  try {
+    bpm::run_joint_compression(d, damped, dir("other_damping"), dir("ref"));
+    FAIL() << "a reference relaxed with another damping was accepted";
+  } catch (const bpm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping"), std::string::npos) << e.what();
+  }
   auto c = rock(12);
   EXPECT_THROW(bpm::run_joint_compression(c, params(4), dir("other_rock"), dir("ref")),
                bpm::InputError);

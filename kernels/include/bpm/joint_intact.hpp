@@ -15,8 +15,9 @@ struct IntactReference {
   std::vector<ProbePoint> probes;
 };
 
-// What the intact run depends on besides the schedule: the specimen's balls
-// (a fingerprint of their positions and radii), the joint height and the gauge.
+// What the intact run depends on: the specimen's balls (a fingerprint of their
+// positions and radii), the joint height, the gauge, the schedule and how each
+// increment and probe is relaxed.
 json intact_conditions(const Model& intact, double joint_y, const JointCompressParams& p);
 
 // <dir>/intact.json: the conditions, the points and the probes, every double
