@@ -158,6 +158,8 @@ roughness:
   upper_offsets_m: [0.0, 0.002]
   seeds: [1, 2, 3]
   n_increments: 12
+  # and at 8, 30 and 60 kHz at 25 and 120 MPa (joint.frequency_series)
+  frequency_series: true
 
 # Absorbing top and DDT on linear interfaces of known K (pipeline/rules/verification.smk):
 # narrow columns of the rectangular packing, about a minute on one core.

@@ -54,3 +54,4 @@ roughness:
   upper_offsets_m: [0.0, 0.0007]
   seeds: [1, 2]
   n_increments: 4
+  frequency_series: true

@@ -121,9 +121,48 @@ def spearman(xs, ys):
     return sxy / math.sqrt(sxx * syy) if sxx and syy else None
 
 
+def runs_of(s):
+    return s["stresses"] + s.get("series", [])
+
+
+def across_frequency(summaries):
+    """At one joint and stress the contacts are fixed and only the wavelength changes: the
+    rank correlation of K_T / K_inc with lambda / s over the frequencies, per joint-stress."""
+    rhos = []
+    for s in summaries:
+        for stress in sorted({r["stress_Pa"] for r in s.get("series", [])}):
+            rows = [r for r in runs_of(s) if r["stress_Pa"] == stress
+                    and r["wavelength_over_spacing"] and r["K_T_over_K_inc"]]
+            rho = spearman([r["wavelength_over_spacing"] for r in rows],
+                           [r["K_T_over_K_inc"] for r in rows])
+            if rho is not None:
+                rhos.append(rho)
+    if not rhos:
+        return []
+    return ["", f"Across frequency at a fixed joint and stress ({len(rhos)} joint-stresses, "
+            f"the contacts fixed): Spearman of K_T / K_inc with λ / spacing is positive in "
+            f"{sum(r > 0 for r in rhos)}, negative in {sum(r < 0 for r in rhos)}; mean "
+            f"{sum(rhos) / len(rhos):.3g}."]
+
+
+def series_table(summaries):
+    rows = [(s, r) for s in summaries for r in s.get("series", [])]
+    if not rows:
+        return []
+    out = ["## Frequency series", "",
+           "| joint | stress (MPa) | f (kHz) | λ / spacing | K_T / K_inc | K_R / K_inc | √(R²+T²) "
+           "| warnings |", "|" + "---|" * 8]
+    for s, r in rows:
+        out.append(f"| {label(s['joint'])} | {r['stress_Pa'] / 1e6:g} | {r['frequency_Hz'] / 1e3:g} | "
+                   f"{fmt(r['wavelength_over_spacing'])} | {fmt(r['K_T_over_K_inc'])} | "
+                   f"{fmt(r['K_R_over_K_inc'])} | {fmt(r['energy_norm_band'], 1, 4)} | "
+                   f"{len(r['extraction_warnings'])} |")
+    return out + [""]
+
+
 def spacing_test(summaries):
     pts = [(r["wavelength_over_spacing"], r["K_T_over_K_inc"], r["stress_Pa"])
-           for s in summaries for r in s["stresses"]
+           for s in summaries for r in runs_of(s)
            if r["wavelength_over_spacing"] and r["K_T_over_K_inc"]]
     if not pts:
         return ["No joint and stress has both λ / spacing and K_T / K_inc: the test cannot be made."]
@@ -131,19 +170,21 @@ def spacing_test(summaries):
     lo = [p[1] for p in pts if p[0] < 20]
     hi = [p[1] for p in pts if p[0] >= 20]
     med = lambda ys: sorted(ys)[len(ys) // 2] if ys else None
-    out = [f"{len(pts)} points (joints × stresses). Spearman's rank correlation of K_T / K_inc "
+    out = [f"{len(pts)} points (joints × stresses × frequencies). Spearman's rank correlation of K_T / K_inc "
            f"with λ / spacing: {fmt(rho)}. Median K_T / K_inc where λ / spacing < 20: "
            f"{fmt(med(lo))} ({len(lo)} points); where ≥ 20: {fmt(med(hi))} ({len(hi)} points).",
            "",
            "The contact count rises with stress, so the pooled correlation mixes the spacing "
-           "with the stress. At one stress the joints differ in their contacts only:",
-           "", "| stress (MPa) | joints | λ / spacing | K_T / K_inc | Spearman |",
+           "with the stress. At one stress (every frequency run there) the joints differ in "
+           "their contacts and the wavelengths:",
+           "", "| stress (MPa) | runs | λ / spacing | K_T / K_inc | Spearman |",
            "|---|---|---|---|---|"]
     for stress in sorted({p[2] for p in pts}):
         at = [p for p in pts if p[2] == stress]
         xs, ys = [p[0] for p in at], [p[1] for p in at]
         out.append(f"| {stress / 1e6:g} | {len(at)} | {min(xs):.3g}–{max(xs):.3g} | "
                    f"{min(ys):.3g}–{max(ys):.3g} | {fmt(spearman(xs, ys))} |")
+    out += across_frequency(summaries)
     out += ["", "The hypothesis predicts a positive correlation, with the ratio nearer 1 at "
             "large λ / spacing; the signs and sizes above are what this study measured, not a "
             "verdict fitted to them."]
@@ -182,6 +223,7 @@ def report(summaries, root):
              "## Z2 of the profile and of the ball surface, by sampling interval (d: ball "
              "diameters)", "", *z2_by_spacing(summaries), "",
              "## At the wave stresses", "", *stress_table(summaries), "",
+             *series_table(summaries),
              "## Time per stage (sum of the runs' wall times)", "", *stage_times(root), ""]
     return "\n".join(lines)
 

@@ -74,11 +74,13 @@ def stress_row(s, compress, d, w, c_p, f, width_m):
     return row
 
 
-def joint_summary(joint, stresses, compress, ddts, waves, c_p, frequency_Hz, width_m):
+def joint_summary(joint, stresses, compress, ddts, waves, c_p, frequency_Hz, width_m, series=()):
+    """series: (stress, frequency, ddt, waves) of the frequency series' runs."""
     cut = compress["joint"]
     rough, aperture = roughness_of(cut), apertures_of(cut)
     rows = [stress_row(s, compress, d, w, c_p, frequency_Hz, width_m)
             for s, d, w in zip(stresses, ddts, waves)]
+    series_rows = [stress_row(s, compress, d, w, c_p, f, width_m) for s, f, d, w in series]
     bandis = compress.get("bandis", {})
     metrics = []
 
@@ -104,6 +106,10 @@ def joint_summary(joint, stresses, compress, ddts, waves, c_p, frequency_Hz, wid
         add(f"K_T_over_K_inc_{tag}", r["K_T_over_K_inc"], "1")
         add(f"joint_contacts_{tag}", r["joint_contacts"], "1")
         add(f"contact_spacing_{tag}", r["contact_spacing_m"], "m")
+    for r in series_rows:
+        tag = f"{stress_label(r['stress_Pa'])}MPa_{r['frequency_Hz'] / 1e3:g}kHz"
+        add(f"K_T_{tag}", r["K_T_Pa_per_m"], "Pa/m")
+        add(f"K_T_over_K_inc_{tag}", r["K_T_over_K_inc"], "1")
     return {"joint": joint, "roughness": rough, "aperture": aperture, "bandis": bandis,
-            "curve": curve_of(compress, width_m), "stresses": rows, "c_p_m_s": c_p,
+            "curve": curve_of(compress, width_m), "stresses": rows, "series": series_rows, "c_p_m_s": c_p,
             "width_m": width_m, "metrics": metrics}

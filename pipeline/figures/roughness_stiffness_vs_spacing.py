@@ -5,9 +5,10 @@ The test of the contact-spacing hypothesis (Pyrak-Nolte & Nolte 1992; docs/rough
 the displacement-discontinuity model sees the joint as one spring of stiffness K only when the
 wavelength spans many contacts, so K_T / K_inc should tend to 1 as lambda / s grows and fall
 below it where the wavelength is a few contact spacings. Each point is one joint at one wave
-stress (the active contacts' mean spacing s = width / contacts at that state); colour is the
-stress, marker the upper offset, open markers the flat cut. Stress and contact count rise
-together, so the colours show how much of any trend is the stress's own. The line is the median over each
+stress and frequency (the active contacts' mean spacing s = width / contacts at that state):
+the main frequency at every wave stress, and the frequency series at its stresses, where the
+spacing is fixed and only the wavelength changes. Colour is the frequency, marker the upper
+offset, open markers the flat cut. The line is the median over each
 decade's third of lambda / s, with the band between its quartiles: the spread over seeds and
 joints.
 """
@@ -20,12 +21,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def points(summaries):
+    """(lambda / s, K_T / K_inc, frequency, joint) of every wave run: the six stresses at the
+    main frequency and the frequency series."""
     out = []
     for s in summaries:
-        for r in s["stresses"]:
+        for r in s["stresses"] + s.get("series", []):
             x, y = r["wavelength_over_spacing"], r["K_T_over_K_inc"]
             if x and y and x > 0 and y > 0:
-                out.append((x, y, r["stress_Pa"], s["joint"]))
+                out.append((x, y, r["frequency_Hz"], s["joint"]))
     return out
 
 
@@ -48,20 +51,20 @@ def main():
         refuse("no joint and stress with both K_T / K_inc and a contact spacing: nothing to draw")
     grouped, _ = groups(summaries)
     os_ = offsets(grouped) or [0.0]
-    stresses = sorted({p[2] for p in pts})
+    freqs = sorted({p[2] for p in pts})
     fig, ax = plt.subplots(figsize=(7, 4.6))
-    for x, y, s, j in pts:
+    for x, y, f, j in pts:
         marker = OFFSET_MARKERS[os_.index(j["upper_offset_m"]) % len(OFFSET_MARKERS)] \
             if j["upper_offset_m"] in os_ else "o"
-        colour = f"C{stresses.index(s)}"
+        colour = f"C{freqs.index(f)}"
         ax.plot([x], [y], marker, color=colour, ms=5, alpha=0.7,
                 mfc="none" if j["kind"] == "flat" else colour)
     rows = binned(pts)
     ax.plot([r[0] for r in rows], [r[2] for r in rows], "k-", lw=1.2, label="median")
     ax.fill_between([r[0] for r in rows], [r[1] for r in rows], [r[3] for r in rows],
                     color="k", alpha=0.12, label="quartiles")
-    for k, s in enumerate(stresses):
-        ax.plot([], [], "o", color=f"C{k}", label=f"{s / 1e6:g} MPa")
+    for k, f in enumerate(freqs):
+        ax.plot([], [], "o", color=f"C{k}", label=f"{f / 1e3:g} kHz")
     for k, o in enumerate(os_):
         ax.plot([], [], OFFSET_MARKERS[k % len(OFFSET_MARKERS)], color="grey",
                 label=f"offset {o * 1e3:g} mm")

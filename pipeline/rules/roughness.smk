@@ -19,6 +19,9 @@ import roughness_summary
 ROUGH_DIR = f"{RESULTS}/roughness"
 ROUGH_JOINTS = roughness_params.joint_labels(config)
 ROUGH_ONLY = [j for j in ROUGH_JOINTS if j != roughness_params.FLAT]
+# the frequency series' stresses (joint.frequency_series) when roughness.frequency_series is on
+ROUGH_SERIES = config["roughness"]["frequency_series"]
+ROUGH_SERIES_STRESS = sorted({s for s, _ in SERIES_RUNS}) if ROUGH_SERIES else []
 ROUGH_FIGS = ["roughness_bandis_vs_jrc", "roughness_stiffness_vs_spacing",
               "roughness_contacts_vs_stress", "roughness_closure"]
 
@@ -85,20 +88,25 @@ rule roughness_compress:
                        "--intact-from", os.path.dirname(input.intact)])
 
 
-def roughness_inject_outputs(joint, settled):
+def roughness_inject_outputs(joint, settled=False, settled_reference=False):
+    """settled: the joint's settled state, kept at the frequency series' stresses; settled
+    reference: the intact one, which the flat joint's runs keep for every joint's."""
     d = f"{ROUGH_DIR}/inject/{joint}/{{jstress}}"
     out = {name: f"{d}/{name}.{ext}" for name, ext in
            (("summary", "json"), ("traces", "bin"), ("reference", "bin"), ("snapshots", "json"),
             ("params", "json"), ("run", "json"))}
     if settled:
+        out["settled"] = f"{d}/settled.bin"
+    if settled_reference:
         out["settled_reference"] = f"{d}/settled_reference.bin"
     return out
 
 
-def roughness_inject_run(input, output, params, log, threads, joint, stress, extra):
+def roughness_inject_run(input, output, params, log, threads, joint, stress, extra,
+                         stage="roughness_inject"):
     c_p, c_s, source = joint_speeds(list(input.speeds))
     p = study_params.joint_inject_params(params.static, c_p, c_s)
-    roughness_run("roughness_inject", input.exe, p, output, log, threads, f"{joint}/{stress}",
+    roughness_run(stage, input.exe, p, output, log, threads, f"{joint}/{stress}",
                   ["--state", input.state, "--reference-state", input.reference,
                    "--traces", output.traces, "--reference-traces", output.reference,
                    "--snapshots", output.snapshots, "--summary", output.summary, *extra])
@@ -112,7 +120,7 @@ rule roughness_inject_flat:
         reference=f"{ROUGH_DIR}/compress/flat/states/intact/{{jstress}}MPa.bin",
         speeds=joint_speeds_input,
     output:
-        **roughness_inject_outputs(roughness_params.FLAT, settled=True),
+        **roughness_inject_outputs(roughness_params.FLAT, settled=True, settled_reference=True),
     log:
         f"{ROUGH_DIR}/inject/flat/{{jstress}}/log",
     params:
@@ -124,7 +132,8 @@ rule roughness_inject_flat:
         runtime=30,
     run:
         roughness_inject_run(input, output, params, log[0], threads, "flat", wildcards.jstress,
-                             ["--settled-reference-state", output.settled_reference])
+                             ["--settled-reference-state", output.settled_reference,
+                              "--settled-state", output.settled])
 
 
 rule roughness_inject:
@@ -134,7 +143,11 @@ rule roughness_inject:
         reference=f"{ROUGH_DIR}/inject/flat/{{jstress}}/settled_reference.bin",
         speeds=joint_speeds_input,
     output:
-        **roughness_inject_outputs("{rough}", settled=False),
+        **roughness_inject_outputs("{rough}"),
+    wildcard_constraints:
+        # the series' stresses keep the settled state (roughness_series.smk)
+        jstress="|".join(re.escape(s) for s in JOINT_STRESS if s not in ROUGH_SERIES_STRESS)
+        or "NONE",
     log:
         f"{ROUGH_DIR}/inject/{{rough}}/{{jstress}}/log",
     params:
@@ -210,6 +223,8 @@ rule roughness_joint:
         compress=f"{ROUGH_DIR}/compress/{{rjoint}}/result.json",
         ddt=expand(f"{ROUGH_DIR}/ddt/{{{{rjoint}}}}/{{s}}/ddt.json", s=JOINT_STRESS),
         waves=expand(f"{ROUGH_DIR}/waves/{{{{rjoint}}}}/{{s}}/waves.json", s=JOINT_STRESS),
+        series_ddt=lambda w: roughness_series_files(w.rjoint, "ddt", "ddt.json"),
+        series_waves=lambda w: roughness_series_files(w.rjoint, "waves", "waves.json"),
         speeds=joint_speeds_input,
         script=os.path.join(REPO, "pipeline/roughness_summary.py"),
     output:
@@ -225,7 +240,10 @@ rule roughness_joint:
             roughness_params.joint_of(config, wildcards.rjoint), JOINT["stresses_Pa"],
             load(input.compress), [load(p) for p in input.ddt], [load(p) for p in input.waves],
             c_p=joint_speeds(list(input.speeds))[0], frequency_Hz=JOINT["frequency_Hz"],
-            width_m=JOINT["width_m"])
+            width_m=JOINT["width_m"],
+            series=[(study_params.joint_stress(JOINT["stresses_Pa"], sl), series_frequency(fl),
+                     load(d), load(w)) for (sl, fl), d, w in
+                    zip(ROUGH_SERIES_RUNS, input.series_ddt, input.series_waves)])
         stage_runner.write_json_atomic(output.summary, s)
         params = roughness_params.compress_params(config, wildcards.rjoint)
         stage_runner.write_json_atomic(output.run, {

@@ -1062,3 +1062,8 @@ properties:
         minimum: 3
         maximum: 10000
         default: 12
+      frequency_series:
+        description: 'Also run every joint at the frequencies of joint.frequency_series, at its stresses,
+          from the states the main frequency''s runs settled (pipeline/rules/roughness_series.smk).'
+        type: boolean
+        default: true

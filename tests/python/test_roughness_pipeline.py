@@ -50,5 +50,11 @@ def test_quick_roughness_study_with_real_executables(tmp_path):
         for row in s["roughness"]["by_spacing"]:
             assert row["lower_balls_z2"] > 0 and row["lower_input_z2"] > 0
         assert s["bandis"]["K_ni_Pa_per_m"] > 0 and s["bandis"]["V_m_m"] > 0
+        # the frequency series: every joint at the series' other frequencies, from settled states
+        series = quick_config()["joint"]["frequency_series"]
+        others = [f for f in series["frequencies_Hz"] if f != quick_config()["joint"]["frequency_Hz"]]
+        assert sorted(r["frequency_Hz"] for r in s["series"]) == sorted(
+            others * len(series["stresses_Pa"]))
+        assert all(r["K_T_Pa_per_m"] > 0 for r in s["series"])
     again = run_snakemake(tmp_path, "roughness", "-n", "--cores", "2", "--configfile", QUICK)
     assert NOTHING_TO_DO in again.stdout + again.stderr
