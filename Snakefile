@@ -43,6 +43,7 @@ include: "pipeline/rules/joint_series.smk"  # the frequency series' runs (joint.
 include: "pipeline/rules/joint_figures.smk"
 include: "pipeline/rules/roughness.smk"  # on request only: `snakemake roughness`, not in all
 include: "pipeline/rules/roughness_series.smk"  # its frequency series
+include: "pipeline/rules/roughness_report.smk"  # its database, figures, report and target
 include: "pipeline/rules/joint_energy.smk"
 include: "pipeline/rules/joint_shear.smk"  # S waves across the joint; before database.smk
 include: "pipeline/rules/verification.smk"  # before database.smk: it adds run records

@@ -11,7 +11,8 @@
 #   roughness_extract, roughness_fit   the joint chain's extraction and DDT fit;
 #   roughness_joint     one joint's summary: roughness measures, Bandis, K_inc, K_T, K_R, the
 #                       contacts and their spacing; one run record per joint in the database;
-#   roughness_database, roughness_figures, roughness_report.
+#   roughness_database, roughness_figure, roughness_report: roughness_report.smk;
+#   the frequency series: roughness_series.smk.
 # Included after joint.smk (its packing, speeds and parameter helpers).
 import roughness_params
 import roughness_summary
@@ -250,59 +251,3 @@ rule roughness_joint:
             "stage": "roughness_joint", "case": wildcards.rjoint, "params": params,
             "param_hash": stage_runner.param_hash(params), "git_rev": stage_runner.git_rev(REPO),
             "wall_time_s": time.monotonic() - start, "status": "ok", "metrics": s["metrics"]})
-
-
-rule roughness_database:
-    input:
-        tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
-        helpers=os.path.join(REPO, "pipeline/db_query.py"),
-        runs=expand(f"{ROUGH_DIR}/joints/{{j}}/run.json", j=ROUGH_JOINTS),
-    output:
-        f"{ROUGH_DIR}/results.sqlite",
-    log:
-        f"{ROUGH_DIR}/results.sqlite.log",
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    shell:
-        "{input.tool} ingest --db {output} {input.runs} 2> {log}"
-
-
-rule roughness_figure:
-    input:
-        summaries=expand(f"{ROUGH_DIR}/joints/{{j}}/summary.json", j=ROUGH_JOINTS),
-        script=os.path.join(REPO, "pipeline/figures/{rfig}.py"),
-    output:
-        report(f"{ROUGH_DIR}/figures/{{rfig}}.png", caption="../report/roughness_figure.rst",
-               category="Roughness study"),
-    log:
-        f"{ROUGH_DIR}/figures/{{rfig}}.log",
-    wildcard_constraints:
-        rfig="|".join(ROUGH_FIGS),
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    shell:
-        "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
-
-
-rule roughness_report:
-    input:
-        summaries=expand(f"{ROUGH_DIR}/joints/{{j}}/summary.json", j=ROUGH_JOINTS),
-        figures=expand(f"{ROUGH_DIR}/figures/{{f}}.png", f=ROUGH_FIGS),
-        db=f"{ROUGH_DIR}/results.sqlite",
-        script=os.path.join(REPO, "pipeline/report_roughness.py"),
-    output:
-        f"{ROUGH_DIR}/report.md",
-    log:
-        f"{ROUGH_DIR}/report.log",
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    shell:
-        "/usr/bin/python3 {input.script} {output} {input.summaries} 2> {log}"
-
-
-rule roughness:
-    input:
-        f"{ROUGH_DIR}/report.md",
