@@ -146,10 +146,10 @@ joint:
   shear_waves: {enabled: true}
 
 # The roughness study (docs/roughness_study.md): `snakemake --cores 2 roughness`, not in the
-# main job; 58 min on 2 cores. Self-affine joints of rms height 1 mm between 6 and 90 mm
-# wavelengths (the profile's JRC 12.4, 14.4 and 16.5 from H 0.9, 0.7 and 0.5), matched and with
-# the upper half shifted 2 mm, three seeds each, and the paper's flat cut; each cut into the
-# joint specimen above.
+# main job; about 72 min on 2 cores (README). Self-affine joints of rms height 1 mm between 6
+# and 90 mm wavelengths (the profile's JRC 12.4, 14.4 and 16.5 from H 0.9, 0.7 and 0.5),
+# matched and with the upper half shifted 2 mm, three seeds each, and the paper's flat cut;
+# each cut into the joint specimen above.
 roughness:
   hurst: [0.5, 0.7, 0.9]
   rms_height_m: 1.0e-3
