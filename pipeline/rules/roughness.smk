@@ -163,6 +163,24 @@ rule roughness_inject:
                              wildcards.jstress, ["--reference-settled"])
 
 
+def roughness_extract_run(input, output, static, log, threads, stage, case):
+    """extract-waves mode joint on one wave run, timed at its measured c_p."""
+    summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
+    p = study_params.joint_extract_params(static, summary["joint_height_m"], ip["absorb_cp_m_s"])
+    roughness_run(stage, input.exe, p, output, log, threads, case,
+                  ["--traces", input.traces, "--reference", input.reference,
+                   "--out", output.waves])
+
+
+def roughness_fit_run(input, output, band_fraction, log, threads, stage, case):
+    """fit-ddt on one wave run's extraction, with its continuum density and c_p."""
+    summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
+    p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
+         "band_fraction": band_fraction}
+    roughness_run(stage, input.exe, p, output, log, threads, case,
+                  ["--waves", input.waves, "--out", output.ddt])
+
+
 rule roughness_extract:
     input:
         exe=os.path.join(BIN, "extract-waves"),
@@ -183,13 +201,8 @@ rule roughness_extract:
         mem_mb=1000,
         runtime=10,
     run:
-        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
-        p = study_params.joint_extract_params(params.static, summary["joint_height_m"],
-                                              ip["absorb_cp_m_s"])
-        roughness_run("roughness_waves", input.exe, p, output, log[0], threads,
-                      f"{wildcards.rjoint}/{wildcards.jstress}",
-                      ["--traces", input.traces, "--reference", input.reference,
-                       "--out", output.waves])
+        roughness_extract_run(input, output, params.static, log[0], threads, "roughness_waves",
+                              f"{wildcards.rjoint}/{wildcards.jstress}")
 
 
 rule roughness_fit:
@@ -211,12 +224,8 @@ rule roughness_fit:
         mem_mb=1000,
         runtime=10,
     run:
-        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
-        p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
-             "band_fraction": params.band_fraction}
-        roughness_run("roughness_ddt", input.exe, p, output, log[0], threads,
-                      f"{wildcards.rjoint}/{wildcards.jstress}",
-                      ["--waves", input.waves, "--out", output.ddt])
+        roughness_fit_run(input, output, params.band_fraction, log[0], threads, "roughness_ddt",
+                          f"{wildcards.rjoint}/{wildcards.jstress}")
 
 
 rule roughness_joint:

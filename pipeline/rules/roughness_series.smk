@@ -86,13 +86,9 @@ rule roughness_series_extract:
         mem_mb=1000,
         runtime=10,
     run:
-        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
-        p = study_params.joint_extract_params(params.static, summary["joint_height_m"],
-                                              ip["absorb_cp_m_s"])
-        roughness_run("roughness_series_waves", input.exe, p, output, log[0], threads,
-                      f"{wildcards.rjoint}/{wildcards.jstress}/{wildcards.sfreq}",
-                      ["--traces", input.traces, "--reference", input.reference,
-                       "--out", output.waves])
+        roughness_extract_run(input, output, params.static, log[0], threads,
+                              "roughness_series_waves",
+                              f"{wildcards.rjoint}/{wildcards.jstress}/{wildcards.sfreq}")
 
 
 rule roughness_series_fit:
@@ -114,9 +110,6 @@ rule roughness_series_fit:
         mem_mb=1000,
         runtime=10,
     run:
-        summary, ip = json.load(open(input.summary)), json.load(open(input.inject_params))
-        p = {"rho_kg_m3": summary["rho_continuum_kg_m3"], "c_p_m_s": ip["absorb_cp_m_s"],
-             "band_fraction": params.band_fraction}
-        roughness_run("roughness_series_ddt", input.exe, p, output, log[0], threads,
-                      f"{wildcards.rjoint}/{wildcards.jstress}/{wildcards.sfreq}",
-                      ["--waves", input.waves, "--out", output.ddt])
+        roughness_fit_run(input, output, params.band_fraction, log[0], threads,
+                          "roughness_series_ddt",
+                          f"{wildcards.rjoint}/{wildcards.jstress}/{wildcards.sfreq}")
