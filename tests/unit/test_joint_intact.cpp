@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "bpm/joint_compress.hpp"
 #include "physics_helpers.hpp"
@@ -59,6 +60,7 @@ TEST(JointIntact, ReferenceOfAnotherScheduleOrSpecimenIsRefused) {
   auto a = rock();
   bpm::run_joint_compression(a, params(4), dir("ref"));
   auto b = rock();
+  std::filesystem::remove_all(dir("other_schedule"));  // TempDir outlives a run
   try {
     bpm::run_joint_compression(b, params(5), dir("other_schedule"), dir("ref"));
     FAIL() << "a reference of another schedule was accepted";
@@ -66,6 +68,8 @@ TEST(JointIntact, ReferenceOfAnotherScheduleOrSpecimenIsRefused) {
     EXPECT_NE(std::string(e.what()).find("stresses_Pa"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("intact.json"), std::string::npos) << e.what();
   }
+  // a refusal writes nothing: no jointed state, no state folder
+  EXPECT_FALSE(std::filesystem::exists(dir("other_schedule"))) << "partial output left behind";
   // relaxed another way: the intact path differs too
   auto damped = params(4);
   damped["compression"]["damping"] = 0.5;
@@ -75,6 +79,19 @@ TEST(JointIntact, ReferenceOfAnotherScheduleOrSpecimenIsRefused) {
     FAIL() << "a reference relaxed with another damping was accepted";
   } catch (const bpm::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("damping"), std::string::npos) << e.what();
+  }
+  // a file that is not one compress wrote is refused, naming it
+  std::filesystem::create_directories(dir("broken"));
+  {
+    std::ofstream f(dir("broken") + "/intact.json");
+    f << R"({"conditions": {}, "points": [{"stress_Pa": 1}], "probes": []})";
+  }
+  auto e = rock();
+  try {
+    bpm::run_joint_compression(e, params(4), dir("from_broken"), dir("broken"));
+    FAIL() << "a broken intact.json was accepted";
+  } catch (const bpm::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("broken/intact.json"), std::string::npos) << err.what();
   }
   auto c = rock(12);
   EXPECT_THROW(bpm::run_joint_compression(c, params(4), dir("other_rock"), dir("ref")),

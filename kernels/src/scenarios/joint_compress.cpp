@@ -212,7 +212,6 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
       throw InputError(std::string("missing parameter object '") + key + "'");
   const auto cp = JointCompressParams::from_json(j.at("compression"));
   const auto jp = JointParams::from_json(j.at("joint"), m);
-  std::filesystem::create_directories(out_dir + "/states/intact");
   auto state_path = [&](const char* sub, double stress) {
     char name[64];
     std::snprintf(name, sizeof name, "/%gMPa.bin", std::round(stress / 1e4) / 100.0);
@@ -224,13 +223,14 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
   const double joint_y = cut.at("joint_y_m").get<double>();
   add_gauge_bands(m, joint_y, cp);
   add_gauge_bands(intact, joint_y, cp);
-  save_state(out_dir + "/jointed.bin", m);
+  // a shared reference is checked before anything is written: a refusal leaves no output
   const json conditions = intact_conditions(intact, joint_y, cp);
   IntactReference reference;
-  if (!intact_from.empty()) {
-    // another joint's run of the same specimen and schedule (docs/roughness_study.md)
+  if (!intact_from.empty())  // another joint's run of the same specimen and schedule
     reference = load_intact_reference(intact_from, conditions);
-  } else {
+  std::filesystem::create_directories(out_dir + "/states/intact");
+  save_state(out_dir + "/jointed.bin", m);
+  if (intact_from.empty()) {
     reference.points =
         compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
           if (!cp.is_required(pt.stress)) return;

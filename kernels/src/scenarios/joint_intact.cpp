@@ -86,14 +86,22 @@ IntactReference load_intact_reference(const std::string& dir, const json& condit
                        (j["conditions"].contains(key) ? j["conditions"][key].dump() : "nothing") +
                        ", this compression has " + value.dump() + "; allowed: the same value");
   IntactReference r;
-  for (const auto& c : j["points"]) {
-    CompressionPoint pt;
-    pt.stress = c.at("stress_Pa");
-    pt.top_displacement = c.at("top_displacement_m");
-    pt.gauge_length = c.at("gauge_length_m");
-    r.points.push_back(pt);
+  try {
+    for (const auto& c : j["points"]) {
+      CompressionPoint pt;
+      pt.stress = c.at("stress_Pa");
+      pt.top_displacement = c.at("top_displacement_m");
+      pt.gauge_length = c.at("gauge_length_m");
+      r.points.push_back(pt);
+    }
+    for (const auto& q : j["probes"]) r.probes.push_back(probe_from(q));
+  } catch (const json::exception& e) {
+    throw InputError(path + ": not an intact reference compress wrote (" + e.what() + ")");
   }
-  for (const auto& q : j["probes"]) r.probes.push_back(probe_from(q));
+  if (r.points.size() != j["conditions"]["stresses_Pa"].size())
+    throw InputError(path + ": " + std::to_string(r.points.size()) + " points for " +
+                     std::to_string(j["conditions"]["stresses_Pa"].size()) +
+                     " stresses; allowed: one point per stress of the schedule");
   return r;
 }
 
