@@ -101,3 +101,11 @@ def check_roughness(config):
     for offset in r["upper_offsets_m"]:
         if not abs(offset) <= width:
             fail("upper_offsets_m", offset, f"each in [-{width}, {width}], the joint's width")
+    # each joint's folder is named by its label (pipeline/roughness_params.py)
+    for key, label in (("hurst", lambda v: f"{v:g}"), ("upper_offsets_m", lambda v: f"{v * 1e3:g}"),
+                       ("seeds", str)):
+        names = [label(v) for v in r[key]]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ValueError(f"roughness.{key} = {r[key]} names one joint twice ({twice[0]}); "
+                             "allowed: values that differ in their labels")

@@ -21,6 +21,11 @@ def fmt(v, scale=1.0, digits=3):
     return "–" if v is None else f"{v * scale:.{digits}g}"
 
 
+def scaled(v, scale):
+    """v in the table's unit; None (no fit) stays None rather than printing as 0."""
+    return None if v is None else v * scale
+
+
 def spread(values):
     """'mean (min–max)' of the values present."""
     vs = [v for v in values if v is not None]
@@ -73,8 +78,8 @@ def group_table(summaries):
     for (h, o), ss in sorted(groups.items(), key=lambda kv: str(kv[0])):
         out.append(f"| {h if h == 'flat' else fmt(h)} | {fmt(o, 1e3)} | {len(ss)} | "
                    f"{spread([s['roughness']['jrc_input'] for s in ss])} | "
-                   f"{spread([(s['bandis'].get('K_ni_Pa_per_m') or 0) * 1e-9 for s in ss])} | "
-                   f"{spread([(s['bandis'].get('V_m_m') or 0) * 1e3 for s in ss])} | "
+                   f"{spread([scaled(s['bandis'].get('K_ni_Pa_per_m'), 1e-9) for s in ss])} | "
+                   f"{spread([scaled(s['bandis'].get('V_m_m'), 1e3) for s in ss])} | "
                    f"{spread([s['aperture']['mean_m'] * 1e3 for s in ss])} |")
     return out
 

@@ -61,6 +61,17 @@ def test_width_dependent_limits_name_the_key(keys, fragment):
     assert "\n" not in str(caught.value)
 
 
+@pytest.mark.parametrize("keys, key", [
+    ({"hurst": [0.5, 0.5]}, "roughness.hurst"),
+    ({"upper_offsets_m": [0.002, 0.0020000001]}, "roughness.upper_offsets_m"),
+    ({"seeds": [1, 2, 1]}, "roughness.seeds"),
+])
+def test_two_joints_with_one_label_are_refused(keys, key):
+    with pytest.raises(ValueError) as caught:
+        study_params.check_consistency(config_with(keys))
+    assert str(caught.value).startswith(key) and "names one joint twice" in str(caught.value)
+
+
 def test_each_joint_gets_its_own_profile_and_the_shared_schedule():
     config = config_with({})
     flat = roughness_params.compress_params(config, roughness_params.FLAT)

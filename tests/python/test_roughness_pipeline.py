@@ -50,6 +50,13 @@ def test_quick_roughness_study_with_real_executables(tmp_path):
         for row in s["roughness"]["by_spacing"]:
             assert row["lower_balls_z2"] > 0 and row["lower_input_z2"] > 0
         assert s["bandis"]["K_ni_Pa_per_m"] > 0 and s["bandis"]["V_m_m"] > 0
+        # the intact reference starts from the flat joint's settled state; the joint's own
+        # state goes through its transition
+        for stress in quick_config()["joint"]["stresses_Pa"]:
+            inject = json.loads((root / "inject" / label / f"{stress / 1e6:g}" /
+                                 "summary.json").read_text())
+            assert inject["reference_transition"]["reused"] is True
+            assert not inject["transition"].get("reused")
         # the frequency series: every joint at the series' other frequencies, from settled states
         series = quick_config()["joint"]["frequency_series"]
         others = [f for f in series["frequencies_Hz"] if f != quick_config()["joint"]["frequency_Hz"]]
