@@ -69,7 +69,9 @@ TEST(Fire, GivesTheElasticConstantsOfLocalDamping) {
     auto m = bpm::test::small_bpm(0.012, 0.02, 3);
     auto p = bpm::UniaxialParams::from_json(
         {{"mode", "uniaxial"}, {"stresses_Pa", {2e7, 6e7, 1.2e8}}, {"equilibrium_ratio", 1e-5},
-         {"damping", 0.7}, {"max_steps_per_increment", 100000}});
+         {"damping", 0.7}, {"max_steps_per_increment", 100000},
+         // the solvers' own speeds: each increment starts from the last state
+         {"load_predictor", false}});
     p.relax.solver = solver;
     return bpm::run_uniaxial(m, p);
   };

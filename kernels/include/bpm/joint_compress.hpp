@@ -76,14 +76,19 @@ struct ProbePoint {
   std::size_t balls = 0;  // in the probed block (probe_block)
 };
 
-using IncrementHook = std::function<void(const Model&, const CompressionPoint&)>;
+// Called after each increment with the relaxed model and the load path's
+// predictor (load_predictor.hpp), which the probes start from.
+using IncrementHook = std::function<void(const Model&, const CompressionPoint&, LoadPredictor&)>;
 
 // Adds the groups "gauge_upper" and "gauge_lower": the balls whose centres
 // lie within p.gauge_band of joint_y + and - p.gauge_half_length.
 void add_gauge_bands(Model& m, double joint_y, const JointCompressParams& p);
 
 // Probes a relaxed state (a copy of `m` is loaded; `m` is not changed).
-ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p);
+// `loading`, if given, is the predicted displacement of `m`'s balls under
+// the +dsigma probe (LoadPredictor::predict), which the loading probe starts from.
+ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p,
+                           const Displacement* loading = nullptr);
 // The part of `m` above joint_y - depth (m), its layer at the cut added to
 // the "bottom" strip; `m` itself if the cut would be below the specimen.
 Model probe_block(const Model& m, double joint_y, double depth);

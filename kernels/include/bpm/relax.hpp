@@ -17,6 +17,7 @@
 #include <string>
 
 #include "bpm/fire.hpp"
+#include "bpm/load_predictor.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
@@ -40,6 +41,14 @@ struct RelaxSettings {
   // plain ratio below its limit before the specimen has moved at all
   // (docs/joint_static.md).
   double reference_force = 0.0;
+  // Not owned; null for none. A displacement applied before the first step,
+  // with the velocity that makes it that step's motion, so that the shear
+  // springs take its tangential part; the first kick then starts from rest
+  // (load_predictor.hpp, docs/static_solver.md#the-load-predictor).
+  const Displacement* predicted = nullptr;
+  // Whether a stage that loads in increments starts each one from its
+  // LoadPredictor's guess (optional key "load_predictor", true by default).
+  bool predict_load = true;
 };
 
 struct RelaxResult {
@@ -51,6 +60,8 @@ struct RelaxResult {
 // The optional key "static_solver": "fire" or "local_damping"; `fallback`
 // when it is absent.
 StaticSolver static_solver_from_json(const json& j, StaticSolver fallback);
+// The optional boolean key "load_predictor"; true when it is absent.
+bool load_predictor_from_json(const json& j);
 
 // Static settings for a Stepper: dt = 1, damping, no dt refusal.
 StepSettings static_step_settings(double damping = 0.7);

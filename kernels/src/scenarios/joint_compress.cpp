@@ -9,6 +9,7 @@
 #include "bpm/io.hpp"
 #include "bpm/joint.hpp"
 #include "bpm/joint_intact.hpp"
+#include "bpm/load_predictor.hpp"
 #include "bpm/stepper.hpp"
 
 namespace bpm {
@@ -16,7 +17,7 @@ namespace bpm {
 JointCompressParams JointCompressParams::from_json(const json& j) {
   reject_unknown_keys(j, {"stress_min_Pa", "stress_max_Pa", "n_increments", "required_Pa",
                           "equilibrium_ratio", "required_equilibrium_ratio",
-                          "max_steps_per_increment", "static_solver", "damping", "gauge_half_length_m",
+                          "max_steps_per_increment", "static_solver", "load_predictor", "damping", "gauge_half_length_m",
                           "gauge_band_half_width_m", "probe_stress_Pa",
                           "probe_equilibrium_ratio", "probe_depth_m"},
                       "joint compression");
@@ -41,6 +42,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   p.relax.solver = static_solver_from_json(j, p.relax.solver);
+  p.relax.predict_load = load_predictor_from_json(j);
   p.gauge_half_length = require_positive(j, "gauge_half_length_m", 1.0);
   p.gauge_band = require_positive(j, "gauge_band_half_width_m", p.gauge_half_length);
   // the probe must stay on the unloading side of the smallest required stress
@@ -123,6 +125,8 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
   const double y0 = mean_y(m, top);
   std::vector<CompressionPoint> out;
   double previous = 0.0;  // Pa, the stress the model is in equilibrium with
+  // from the third increment on (the first two close the cut's gaps, far from linear)
+  LoadPredictor predictor;
   for (double stress : jp.stresses) {
     auto boundaries = build_boundaries(m, compression_boundaries(m, stress));
     Stepper stepper(m, static_step_settings(jp.relax.damping), std::move(boundaries));
@@ -135,6 +139,7 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     // below a ratio of the whole stress before anything has moved
     settings.reference_force = load_per_ball(m, stress - previous);
     previous = stress;
+    if (jp.relax.predict_load) settings.predicted = predictor.predict(stress);
     pt.relax = relax(stepper, settings, "compress " + std::to_string(stress / 1e6) + " MPa");
     if (!pt.relax.converged)
       throw SimulationError("joint compression at " + std::to_string(stress / 1e6) +
@@ -149,8 +154,9 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     m.particles.restore_physical_inertia();  // density scaling is for relaxing only
     for (auto& v : {&m.particles.vx, &m.particles.vy, &m.particles.omega})
       std::fill(v->begin(), v->end(), 0.0);
+    predictor.record(m, stress);
     out.push_back(pt);
-    if (hook) hook(m, pt);
+    if (hook) hook(m, pt, predictor);
   }
   return out;
 }
@@ -219,6 +225,10 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
   };
   Model intact = m;
   json cut = cut_joint(m, jp);
+  // the loading probe starts from the path's last increment, scaled to it
+  auto probe_guess = [&](LoadPredictor& path) {
+    return cp.relax.predict_load ? path.predict(path.last_load() + cp.probe_stress) : nullptr;
+  };
   // the same bands in both: the cut deletes balls only near the joint plane
   const double joint_y = cut.at("joint_y_m").get<double>();
   add_gauge_bands(m, joint_y, cp);
@@ -232,19 +242,22 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
   save_state(out_dir + "/jointed.bin", m);
   if (intact_from.empty()) {
     reference.points =
-        compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt) {
+        compress_normal(intact, cp, [&](const Model& model, const CompressionPoint& pt,
+                                        LoadPredictor& path) {
           if (!cp.is_required(pt.stress)) return;
           save_state(state_path("/states/intact", pt.stress), model);
-          reference.probes.push_back(probe_increment(model, pt.stress, cp));
+          reference.probes.push_back(probe_increment(model, pt.stress, cp, probe_guess(path)));
         });
     save_intact_reference(out_dir, conditions, reference);
   }
   std::vector<ProbePoint> joint_probes;
   json maps = json::array();
-  const auto points = compress_normal(m, cp, [&](const Model& model, const CompressionPoint& pt) {
+  const auto points = compress_normal(m, cp, [&](const Model& model, const CompressionPoint& pt,
+                                                 LoadPredictor& path) {
     save_state(state_path("/states", pt.stress), model);
     maps.push_back({{"stress_Pa", pt.stress}, {"map", joint_contact_map(model)}});
-    if (cp.is_required(pt.stress)) joint_probes.push_back(probe_increment(model, pt.stress, cp));
+    if (cp.is_required(pt.stress))
+      joint_probes.push_back(probe_increment(model, pt.stress, cp, probe_guess(path)));
   });
   json report = closure_report(points, reference.points, joint_probes, reference.probes, cp);
   for (const auto& metric : cut["metrics"]) report["metrics"].push_back(metric);

@@ -57,6 +57,7 @@ json intact_conditions(const Model& intact, double joint_y, const JointCompressP
           {"equilibrium_ratio", p.relax.ratio},
           {"static_solver", p.relax.solver == StaticSolver::kFire ? "fire" : "local_damping"},
           {"damping", p.relax.damping},
+          {"load_predictor", p.relax.predict_load},
           {"max_steps_per_increment", p.relax.max_steps},
           {"required_equilibrium_ratio", p.required_ratio},
           {"gauge_half_length_m", p.gauge_half_length},

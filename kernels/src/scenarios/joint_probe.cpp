@@ -19,6 +19,7 @@
 // 0.135 m below its joint at 0.656 m, keeps 0.28 m.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "bpm/joint_compress.hpp"
 #include "bpm/shear_sides.hpp"
@@ -41,6 +42,41 @@ RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio,
 
 std::string mpa(double stress) { return std::to_string(stress / 1e6) + " MPa"; }
 
+// The probes are small and the block is in its linear range there, so the
+// unloading probe starts from the mirror image of the loading one's
+// displacement (docs/static_solver.md#the-load-predictor).
+Displacement mirrored(const Model& loaded, const Model& start) {
+  const auto &a = loaded.particles, &b = start.particles;
+  Displacement d{b.x, b.y, b.theta};
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    d.x[i] = b.x[i] - a.x[i];
+    d.y[i] = b.y[i] - a.y[i];
+    d.theta[i] = b.theta[i] - a.theta[i];
+  }
+  return d;
+}
+
+// The whole specimen's predicted displacement restricted to the block's balls
+// (probe_block keeps them in order), less the mean of its held base layer:
+// the block is supported at the cut, where the specimen moved with the rock below.
+Displacement block_part(const Model& m, const Displacement& d, const Model& block, double cut) {
+  if (block.particles.size() == m.particles.size()) return d;
+  Displacement out;
+  for (std::size_t i = 0; i < m.particles.size(); ++i) {
+    if (m.particles.y[i] < cut) continue;
+    out.x.push_back(d.x[i]);
+    out.y.push_back(d.y[i]);
+    out.theta.push_back(d.theta[i]);
+  }
+  const auto base = block.members("bottom");
+  const double bx = mean_over(out.x, base), by = mean_over(out.y, base);
+  for (std::size_t i = 0; i < out.x.size(); ++i) {
+    out.x[i] -= bx;
+    out.y[i] -= by;
+  }
+  return out;
+}
+
 }  // namespace
 
 Model probe_block(const Model& m, double joint_y, double depth) {
@@ -60,7 +96,8 @@ Model probe_block(const Model& m, double joint_y, double depth) {
   return block;
 }
 
-ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p) {
+ProbePoint probe_increment(const Model& m, double stress, const JointCompressParams& p,
+                           const Displacement* loading) {
   ProbePoint out;
   out.stress = stress;
   out.delta = p.probe_stress;
@@ -68,8 +105,12 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
   const Model block = probe_block(m, joint_y, p.probe_depth);
   RelaxSettings settings = p.relax;
   settings.reference_force = load_per_ball(block, p.probe_stress);  // the step's own load
+  Displacement load, unload;
+  if (loading) load = block_part(m, *loading, block, joint_y - p.probe_depth);
   for (const double sign : {1.0, -1.0}) {
     Model probe = block;  // the relaxed block stays as it is for the other sign
+    settings.predicted = sign > 0 ? (loading ? &load : nullptr)
+                                  : (p.relax.predict_load ? &unload : nullptr);
     const double s = stress + sign * p.probe_stress;
     Stepper stepper(probe, static_step_settings(p.relax.damping),
                     build_boundaries(probe, compression_boundaries(probe, s)));
@@ -78,11 +119,14 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
     for (int half = 0; half < 2; ++half) {  // the probe ratio, then half of it
       out.steps += relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio,
                             "at " + mpa(s)).steps;
+      settings.predicted = nullptr;
       *gauge[half] = gauge_length(probe);
     }
+    if (sign > 0) unload = mirrored(probe, block);
   }
   for (const double sign : {1.0, -1.0}) {  // shear, from the same relaxed block
     Model probe = block;
+    settings.predicted = sign > 0 || !p.relax.predict_load ? nullptr : &unload;
     const std::string what = "in shear " + mpa(sign * p.probe_stress) + " at " + mpa(stress);
     Stepper stepper(probe, static_step_settings(p.relax.damping),
                     shear_probe_boundaries(probe, stress, sign * p.probe_stress));
@@ -91,8 +135,10 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
     for (int half = 0; half < 2; ++half) {
       out.shear_steps +=
           relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio, what).steps;
+      settings.predicted = nullptr;
       *shear[half] = gauge_shear(probe);
     }
+    if (sign > 0) unload = mirrored(probe, block);
   }
   out.balls = block.particles.size();
   return out;

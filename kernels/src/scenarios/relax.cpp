@@ -33,6 +33,31 @@ double ratio_of(const Stepper& s, const RelaxSettings& r) {
   const double scale = std::min(s.mean_contact_force(), r.reference_force);
   return scale > 0.0 ? s.mean_unbalanced_force() / scale : 0.0;
 }
+
+// Moves every ball by d and gives it the velocity of that move over the next
+// step, which the contact laws read as the step's relative motion (their
+// shear increments); the steering then stops every ball before the kick.
+// A degree of freedom a boundary holds is not moved.
+void apply_prediction(Stepper& s, const Displacement& d) {
+  auto& p = s.model().particles;
+  const double rate = 1.0 / s.dt();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] += d.x[i];
+    p.y[i] += d.y[i];
+    p.theta[i] += d.theta[i];
+    p.vx[i] = d.x[i] * rate;
+    p.vy[i] = d.y[i] * rate;
+    p.omega[i] = d.theta[i] * rate;
+  }
+  for (const BoundaryBall& b : s.boundaries().balls) {
+    const auto i = b.index;
+    const std::uint8_t held = b.fixed | b.prescribed;
+    if (held & kDofX) p.x[i] -= d.x[i], p.vx[i] = 0.0;
+    if (held & kDofY) p.y[i] -= d.y[i], p.vy[i] = 0.0;
+    if (held & kDofRot) p.theta[i] -= d.theta[i], p.omega[i] = 0.0;
+  }
+  s.steer({0.0, 0.0});
+}
 }  // namespace
 
 StaticSolver static_solver_from_json(const json& j, StaticSolver fallback) {
@@ -42,6 +67,8 @@ StaticSolver static_solver_from_json(const json& j, StaticSolver fallback) {
   if (name == "local_damping") return StaticSolver::kLocalDamping;
   throw InputError("parameter 'static_solver' = \"" + name + "\" is not one of fire, local_damping");
 }
+
+bool load_predictor_from_json(const json& j) { return optional_bool(j, "load_predictor", true); }
 
 StepSettings static_step_settings(double damping) {
   StepSettings s{.dt = 1.0};
@@ -60,10 +87,12 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
   scale_for_static(s.model(), dt);
   std::optional<Fire> steer;
   if (fire) steer.emplace(s, r.fire);
+  if (r.predicted) apply_prediction(s, *r.predicted);
   Progress progress(label, r.max_steps);
   while (out.steps < r.max_steps) {
     s.step();
     if (steer) steer->after_step();
+    else if (r.predicted && out.steps == 0) s.stop_steering();
     ++out.steps;
     progress.update(out.steps, static_cast<double>(out.steps));
     if (out.steps < r.min_steps || out.steps % r.check_every != 0) continue;

@@ -9,7 +9,7 @@ namespace bpm {
 
 UniaxialParams UniaxialParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stresses_Pa", "equilibrium_ratio", "damping",
-                          "max_steps_per_increment", "static_solver", "allow_unconverged"},
+                          "max_steps_per_increment", "static_solver", "load_predictor", "allow_unconverged"},
                       "compress (uniaxial)");
   UniaxialParams p;
   p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
@@ -20,6 +20,7 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   p.relax.solver = static_solver_from_json(j, p.relax.solver);
+  p.relax.predict_load = load_predictor_from_json(j);
   p.allow_unconverged = optional_bool(j, "allow_unconverged", false);
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   return p;
@@ -63,6 +64,8 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
   std::vector<double> tangent, secant, nu;
   long total_steps = 0;
   int unconverged = 0;  // increments (allowed only with allow_unconverged)
+  LoadPredictor predictor;  // the bonded rock is linear: exact from the second increment
+  predictor.record(m, 0.0);
   for (std::size_t k = 0; k < p.stresses.size(); ++k) {
     const double sigma = p.stresses[k];
     BoundaryCondition bot{.group = "bottom", .fixed = kDofX | kDofY | kDofRot};
@@ -70,7 +73,9 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
     tp.stress_y = -sigma;  // downward
     tp.bf_depth = bf_top;
     Stepper s(m, static_step_settings(p.relax.damping), build_boundaries(m, {bot, tp}));
-    const RelaxResult r = relax(s, p.relax, "uniaxial " + std::to_string(sigma / 1e6) + " MPa");
+    RelaxSettings settings = p.relax;
+    if (p.relax.predict_load) settings.predicted = predictor.predict(sigma);
+    const RelaxResult r = relax(s, settings, "uniaxial " + std::to_string(sigma / 1e6) + " MPa");
     total_steps += r.steps;
     if (!r.converged) {
       if (!p.allow_unconverged)
@@ -81,6 +86,7 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
                               "max_steps_per_increment, or set allow_unconverged to keep the run");
       ++unconverged;
     }
+    predictor.record(m, sigma);
     const StripMeans now = means();
     const double eps_y = -((now.top_y - m0.top_y) - (now.bottom_y - m0.bottom_y)) / b0.height();
     const double eps_x = ((now.right_x - m0.right_x) - (now.left_x - m0.left_x)) / b0.width();
