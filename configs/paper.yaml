@@ -64,7 +64,8 @@ packings:
 # Uniaxial compression of the BPM (Sect. 2.3, Fig. 4).
 uniaxial:
   stresses_Pa: [1.0e+7, 2.0e+7, 4.0e+7, 6.0e+7, 8.0e+7, 1.0e+8, 1.2e+8]
-  equilibrium_ratio: 1.0e-4
+  # 1e-5: E within 0.05 % of its value at 1e-6 for 9 s (docs/static_solver.md#the-load-predictor)
+  equilibrium_ratio: 1.0e-5
   damping: 0.7
   max_steps_per_increment: 100000
 

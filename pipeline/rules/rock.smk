@@ -9,7 +9,8 @@ def uniaxial_params(config):
     return {"mode": "uniaxial", "stresses_Pa": list(u["stresses_Pa"]),
             "equilibrium_ratio": u["equilibrium_ratio"], "damping": u["damping"],
             "max_steps_per_increment": u["max_steps_per_increment"],
-            "static_solver": u["static_solver"], "allow_unconverged": u["allow_unconverged"]}
+            "static_solver": u["static_solver"], "load_predictor": u["load_predictor"],
+            "allow_unconverged": u["allow_unconverged"]}
 
 
 def rock_outputs():

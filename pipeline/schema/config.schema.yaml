@@ -338,6 +338,12 @@ properties:
         type: string
         enum: [fire, local_damping]
         default: fire
+      load_predictor:
+        description: "Each increment from the second on starts from the last increment's displacement
+          scaled to the new load (docs/static_solver.md#the-load-predictor); false starts it from the
+          last equilibrium, as before the predictor."
+        type: boolean
+        default: true
       allow_unconverged:
         description: "An increment that does not reach equilibrium_ratio in max_steps_per_increment
           stops the run (exit 3) unless this is true; the run then goes on and every metric is
@@ -637,6 +643,7 @@ properties:
           probe_equilibrium_ratio: 1.0e-05
           probe_depth_m: 0.0
           static_solver: fire
+          load_predictor: true
         additionalProperties: false
         properties:
           stress_min_Pa:
@@ -695,6 +702,12 @@ properties:
             type: string
             enum: [fire, local_damping]
             default: fire
+          load_predictor:
+            description: "Each increment from the third on, and each probe, starts from a predicted
+              displacement (docs/static_solver.md#the-load-predictor); false starts them from the
+              last equilibrium, as before the predictor."
+            type: boolean
+            default: true
           gauge_half_length_m:
             description: >
               Half length g of the closure gauge: two thin bands of balls at +-g from the

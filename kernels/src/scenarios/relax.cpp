@@ -41,21 +41,24 @@ double ratio_of(const Stepper& s, const RelaxSettings& r) {
 void apply_prediction(Stepper& s, const Displacement& d) {
   auto& p = s.model().particles;
   const double rate = 1.0 / s.dt();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x[i] += d.x[i];
-    p.y[i] += d.y[i];
-    p.theta[i] += d.theta[i];
-    p.vx[i] = d.x[i] * rate;
-    p.vy[i] = d.y[i] * rate;
-    p.omega[i] = d.theta[i] * rate;
-  }
-  for (const BoundaryBall& b : s.boundaries().balls) {
-    const auto i = b.index;
-    const std::uint8_t held = b.fixed | b.prescribed;
-    if (held & kDofX) p.x[i] -= d.x[i], p.vx[i] = 0.0;
-    if (held & kDofY) p.y[i] -= d.y[i], p.vy[i] = 0.0;
-    if (held & kDofRot) p.theta[i] -= d.theta[i], p.omega[i] = 0.0;
-  }
+  auto move = [&](std::size_t i, std::uint8_t held) {
+    if (!(held & kDofX)) {
+      p.x[i] += d.x[i];
+      p.vx[i] = d.x[i] * rate;
+    }
+    if (!(held & kDofY)) {
+      p.y[i] += d.y[i];
+      p.vy[i] = d.y[i] * rate;
+    }
+    if (!(held & kDofRot)) {
+      p.theta[i] += d.theta[i];
+      p.omega[i] = d.theta[i] * rate;
+    }
+  };
+  const BoundarySet& b = s.boundaries();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!b.is_boundary[i]) move(i, 0);
+  for (const BoundaryBall& ball : b.balls) move(ball.index, ball.fixed | ball.prescribed);
   s.steer({0.0, 0.0});
 }
 }  // namespace
