@@ -19,7 +19,6 @@
 // 0.135 m below its joint at 0.656 m, keeps 0.28 m.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "bpm/joint_compress.hpp"
 #include "bpm/shear_sides.hpp"
