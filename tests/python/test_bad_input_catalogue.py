@@ -80,6 +80,8 @@ CONFIG_CASES = [
      ["waves.probes_per_section: 0 is less than the minimum of 1"]),
     ("negative_friction", setting("specimen.friction", -0.1), ["specimen.friction: -0.1 is less than the minimum of 0"]),
     ("wrong_type", setting("waves.record_every", "two"), ["waves.record_every: 'two' is not of type 'integer'"]),
+    ("predictor_not_boolean", setting("uniaxial.load_predictor", "yes"),
+     ["uniaxial.load_predictor: 'yes' is not of type 'boolean'"]),
     ("infinite_amplitude", setting("waves.amplitude_m_s", math.inf),
      ["waves.amplitude_m_s: inf is greater than the maximum of 10"]),
     ("minus_infinite_stiffness", setting("specimen.kn_N_per_m", -math.inf),

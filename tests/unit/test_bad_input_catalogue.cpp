@@ -124,6 +124,8 @@ std::vector<Case> cases() {
                {"'damping' = 1.5", "[0, 0.99]"}),
       compress("CompressUnknownStaticSolver", text(with(uniaxial(), "static_solver", "cg")),
                {"'static_solver' = \"cg\"", "fire, local_damping"}),
+      compress("CompressLoadPredictorNotBoolean", text(with(uniaxial(), "load_predictor", "yes")),
+               {"'load_predictor' = \"yes\"", "true or false"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
       compress("CompressNumberOverflow",

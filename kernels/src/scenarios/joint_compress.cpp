@@ -17,8 +17,8 @@ namespace bpm {
 JointCompressParams JointCompressParams::from_json(const json& j) {
   reject_unknown_keys(j, {"stress_min_Pa", "stress_max_Pa", "n_increments", "required_Pa",
                           "equilibrium_ratio", "required_equilibrium_ratio",
-                          "max_steps_per_increment", "static_solver", "load_predictor", "damping", "gauge_half_length_m",
-                          "gauge_band_half_width_m", "probe_stress_Pa",
+                          "max_steps_per_increment", "static_solver", "load_predictor", "damping",
+                          "gauge_half_length_m", "gauge_band_half_width_m", "probe_stress_Pa",
                           "probe_equilibrium_ratio", "probe_depth_m"},
                       "joint compression");
   JointCompressParams p;

@@ -9,7 +9,8 @@ namespace bpm {
 
 UniaxialParams UniaxialParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "stresses_Pa", "equilibrium_ratio", "damping",
-                          "max_steps_per_increment", "static_solver", "load_predictor", "allow_unconverged"},
+                          "max_steps_per_increment", "static_solver", "load_predictor",
+                          "allow_unconverged"},
                       "compress (uniaxial)");
   UniaxialParams p;
   p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
