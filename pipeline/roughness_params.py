@@ -32,9 +32,11 @@ def profile_of(config, label):
 
 def compress_params(config, label):
     """compress mode joint parameters of one joint: the joint chain's cut and schedule, with
-    the study's profile, offset and number of increments."""
+    the study's profile, offset and number of increments, and without the shear probe: the
+    study reports no K_s (docs/joint_shear.md#the-static-shear-probe)."""
     p = joint_compress_params(config)
     p["compression"]["n_increments"] = config["roughness"]["n_increments"]
+    p["compression"]["shear_probe"] = False
     cut = {k: v for k, v in p["joint"].items() if k not in ("profile", "upper_offset_m")}
     if label == FLAT:
         cut["profile"] = {"kind": "flat"}  # the paper's cut, with the ball-surface report

@@ -8,10 +8,13 @@
 // bpm/joint_compress.hpp). Both runs get the same transition and pulse and
 // record at the same positions; --traces and --reference-traces are the
 // inputs of `extract-waves` joint mode, --snapshots the velocity snapshots of
-// the joint run around the joint while the wave crosses it.
+// the joint run around the joint while the wave crosses it. --probes-from
+// and --reference-traces-from share one intact record between the joints of
+// one specimen (bpm/joint_shared_reference.hpp).
 #include "app_main.hpp"
 #include "bpm/io.hpp"
 #include "bpm/joint_dynamic.hpp"
+#include "bpm/joint_shared_reference.hpp"
 #include "bpm/wave.hpp"
 
 namespace {
@@ -21,7 +24,31 @@ struct SettledFiles {
   bool from_settled = false;        // --from-settled: the input states are settled ones
   bool reference_settled = false;   // --reference-settled: the reference state alone is
   std::string joint, reference;     // --settled-state, --settled-reference-state: write them
+  std::string probes_from;          // --probes-from: another joint run's traces
+  std::string reference_from;       // --reference-traces-from: its intact record
 };
+
+// The intact run, or (--reference-traces-from) the shared record checked against this run.
+bpm::JointInjectResult reference_run(bpm::Model& intact, const bpm::JointInjectParams& p,
+                                     const bpm::ProbePositions& probes,
+                                     const bpm::JointInjectResult& joint_run, double hj,
+                                     const SettledFiles& settled) {
+  const bool start_settled = settled.from_settled || settled.reference_settled;
+  if (settled.reference_from.empty()) {
+    std::vector<double> heights;
+    for (const auto& s : joint_run.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
+    return bpm::run_joint_inject(intact, p, probes, heights, {}, true,
+                                 {start_settled, settled.reference});
+  }
+  if (!start_settled || !settled.reference.empty())
+    throw bpm::InputError("--reference-traces-from needs a settled --reference-state "
+                          "(--reference-settled or --from-settled) and no --settled-reference-state");
+  bpm::JointInjectResult out;
+  out.traces = bpm::shared_reference(bpm::load_traces(settled.reference_from), intact, p, probes,
+                                     joint_run.traces, hj, settled.reference_from);
+  out.transition = bpm::settled_transition(intact, p);
+  return out;
+}
 
 bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
                          const std::string& reference_state, const std::string& traces,
@@ -37,7 +64,10 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
     throw bpm::InputError("--reference-state has fewer balls than --state: it is not the intact "
                           "specimen of the jointed one");
 
-  const auto probes = bpm::joint_probe_positions(jointed, p);
+  const auto probes =
+      settled.probes_from.empty()
+          ? bpm::joint_probe_positions(jointed, p)
+          : bpm::probes_from_record(jointed, bpm::load_traces(settled.probes_from), settled.probes_from);
   const double hj = bpm::joint_line_height(jointed);
   // when the pulse's peak reaches the joint, at the speed of the wave injected
   const double c = p.polarization == bpm::Polarization::S ? p.absorb_cs : p.absorb_cp;
@@ -46,10 +76,7 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
                                           t_joint + 0.5 / p.frequency};
   auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true,
                                          {settled.from_settled, settled.joint});
-  std::vector<double> heights;
-  for (const auto& s : joint_run.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
-  auto ref_run = bpm::run_joint_inject(intact, p, probes, heights, {}, true,
-                                       {settled.from_settled || settled.reference_settled, settled.reference});
+  auto ref_run = reference_run(intact, p, probes, joint_run, hj, settled);
   ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
 
   bpm::save_traces(traces, joint_run.traces);
@@ -117,6 +144,12 @@ int main(int argc, char** argv) {
   app.add_flag("--reference-settled", settled.reference_settled,
                "joint mode: --reference-state alone is a settled state (one intact run shared by "
                "several joints); --state still goes through the transition");
+  app.add_option("--probes-from", settled.probes_from,
+                 "joint mode: record at the balls of this joint run's traces (BPMTRACE of a "
+                 "joint cut into the same specimen) instead of choosing them");
+  app.add_option("--reference-traces-from", settled.reference_from,
+                 "joint mode: the intact record of that run (BPMTRACE), checked and written as "
+                 "--reference-traces instead of running the intact reference");
   return bpm::app_main(app, argc, argv, [&] {
     const auto j = bpm::read_json_file(params);
     if (j.contains("mode")) {

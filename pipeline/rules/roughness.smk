@@ -5,9 +5,9 @@
 #                       against stress and K_inc at the wave stresses; the flat joint's run is
 #                       the study's one intact run, which the rough joints read (--intact-from);
 #   roughness_inject    per wave stress, the P pulse at joint.frequency_Hz across the joint;
-#                       the rough joints' intact reference starts from the state the flat
-#                       joint's run settled (--reference-settled), so one intact transition
-#                       serves every joint;
+#                       the rough joints record at the flat joint's probe balls and take its
+#                       intact record (--probes-from, --reference-traces-from), so one intact
+#                       run serves every joint (docs/roughness_study.md#one-intact-run);
 #   roughness_extract, roughness_fit   the joint chain's extraction and DDT fit;
 #   roughness_joint     one joint's summary: roughness measures, Bandis, K_inc, K_T, K_R, the
 #                       contacts and their spacing; one run record per joint in the database;
@@ -103,6 +103,17 @@ def roughness_inject_outputs(joint, settled=False, settled_reference=False):
     return out
 
 
+def flat_record(run_dir):
+    """The flat joint's wave run in run_dir (inject/flat/<stress>[/<freq>]), whose probe balls
+    and intact record every rough joint's run of the same stress and pulse shares."""
+    return {"flat_traces": f"{run_dir}/traces.bin", "flat_reference": f"{run_dir}/reference.bin"}
+
+
+def shared_reference_args(input):
+    """dynamic-inject's arguments taking the flat joint's probes and intact record."""
+    return ["--probes-from", input.flat_traces, "--reference-traces-from", input.flat_reference]
+
+
 def roughness_inject_run(input, output, params, log, threads, joint, stress, extra,
                          stage="roughness_inject"):
     c_p, c_s, source = joint_speeds(list(input.speeds))
@@ -143,6 +154,7 @@ rule roughness_inject:
         state=f"{ROUGH_DIR}/compress/{{rough}}/states/{{jstress}}MPa.bin",
         reference=f"{ROUGH_DIR}/inject/flat/{{jstress}}/settled_reference.bin",
         speeds=joint_speeds_input,
+        **flat_record(f"{ROUGH_DIR}/inject/flat/{{jstress}}"),
     output:
         **roughness_inject_outputs("{rough}"),
     wildcard_constraints:
@@ -160,7 +172,7 @@ rule roughness_inject:
         runtime=30,
     run:
         roughness_inject_run(input, output, params, log[0], threads, wildcards.rough,
-                             wildcards.jstress, ["--reference-settled"])
+                             wildcards.jstress, ["--reference-settled", *shared_reference_args(input)])
 
 
 def roughness_extract_run(input, output, static, log, threads, stage, case):

@@ -18,6 +18,7 @@ rule roughness_inject_keep:
         state=f"{ROUGH_DIR}/compress/{{rough}}/states/{{jstress}}MPa.bin",
         reference=f"{ROUGH_DIR}/inject/flat/{{jstress}}/settled_reference.bin",
         speeds=joint_speeds_input,
+        **flat_record(f"{ROUGH_DIR}/inject/flat/{{jstress}}"),
     output:
         **roughness_inject_outputs("{rough}", settled=True),
     wildcard_constraints:
@@ -34,11 +35,20 @@ rule roughness_inject_keep:
     run:
         roughness_inject_run(input, output, params, log[0], threads, wildcards.rough,
                              wildcards.jstress,
-                             ["--reference-settled", "--settled-state", output.settled])
+                             ["--reference-settled", "--settled-state", output.settled,
+                              *shared_reference_args(input)])
+
+
+def series_flat_record(w):
+    """A rough joint's series run shares the flat joint's of the same stress and frequency."""
+    if w.rjoint == roughness_params.FLAT:
+        return {}
+    return flat_record(f"{ROUGH_SERIES_DIR}/inject/flat/{w.jstress}/{w.sfreq}")
 
 
 rule roughness_series_inject:
     input:
+        unpack(series_flat_record),
         exe=os.path.join(BIN, "dynamic-inject"),
         state=f"{ROUGH_DIR}/inject/{{rjoint}}/{{jstress}}/settled.bin",
         reference=f"{ROUGH_DIR}/inject/flat/{{jstress}}/settled_reference.bin",
@@ -63,7 +73,10 @@ rule roughness_series_inject:
     run:
         roughness_inject_run(input, output, params, log[0], threads,
                              wildcards.rjoint, f"{wildcards.jstress}/{wildcards.sfreq}",
-                             ["--from-settled"], stage="roughness_series_inject")
+                             ["--from-settled", *(shared_reference_args(input)
+                                                  if wildcards.rjoint != roughness_params.FLAT
+                                                  else [])],
+                             stage="roughness_series_inject")
 
 
 rule roughness_series_extract:

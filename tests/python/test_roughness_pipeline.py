@@ -7,6 +7,9 @@ import sqlite3
 
 import yaml
 
+import numpy as np
+
+import bpm_traces
 import roughness_params
 from conftest import NOTHING_TO_DO, REPO, run_snakemake
 
@@ -22,6 +25,10 @@ def quick_config():
         else:
             paper[key] = value
     return paper
+
+
+def metric(summary, name):
+    return next(m["value"] for m in summary["metrics"] if m["name"] == name)
 
 
 def test_default_target_does_not_plan_the_roughness_study(tmp_path):
@@ -53,10 +60,21 @@ def test_quick_roughness_study_with_real_executables(tmp_path):
         # the intact reference starts from the flat joint's settled state; the joint's own
         # state goes through its transition
         for stress in quick_config()["joint"]["stresses_Pa"]:
-            inject = json.loads((root / "inject" / label / f"{stress / 1e6:g}" /
-                                 "summary.json").read_text())
+            run = root / "inject" / label / f"{stress / 1e6:g}"
+            inject = json.loads((run / "summary.json").read_text())
             assert inject["reference_transition"]["reused"] is True
             assert not inject["transition"].get("reused")
+            # at the flat joint's probe balls, with the flat run's intact record as its own
+            # (docs/roughness_study.md#one-intact-run): no intact run of its own
+            flat = root / "inject" / "flat" / f"{stress / 1e6:g}"
+            (own_meta, own), (_, shared) = (bpm_traces.load_traces(d / "reference.bin")
+                                            for d in (run, flat))
+            assert np.array_equal(own, shared)
+            assert own_meta["meta"]["joint_height_m"] == inject["joint_height_m"]
+            assert metric(inject, "wall_time_reference") == 0.0
+        # the study reports no K_s: its compressions leave the shear probe out
+        compress = json.loads((root / "compress" / label / "result.json").read_text())
+        assert all("shear" not in row for row in compress["incremental"])
         # the frequency series: every joint at the series' other frequencies, from settled states
         series = quick_config()["joint"]["frequency_series"]
         others = [f for f in series["frequencies_Hz"] if f != quick_config()["joint"]["frequency_Hz"]]

@@ -72,3 +72,41 @@ TEST(JointProbe, CutBelowTheJointGivesTheSpecimensKinc) {
       EXPECT_GT(std::abs(k_block / k_whole - 1.0), 1e-2);
   }
 }
+
+// Without the shear probe (key shear_probe: false) the normal probe is the
+// same computation: the same gauge lengths to the bit, and no shear steps.
+TEST(JointProbe, ShearProbeOffLeavesTheNormalProbeAsItIs) {
+  bpm::Model joint = bpm::test::small_bpm(0.02, 0.1, 5);
+  const double joint_y =
+      bpm::cut_joint(joint, bpm::JointParams::from_json(joint_params(), joint)).at("joint_y_m");
+  auto with_shear = compression(0.03);
+  bpm::add_gauge_bands(joint, joint_y, with_shear);
+  bpm::compress_normal(joint, with_shear);
+  auto without = with_shear;
+  without.shear_probe = false;
+  const auto a = bpm::probe_increment(joint, 5e6, with_shear);
+  const auto b = bpm::probe_increment(joint, 5e6, without);
+  EXPECT_GT(a.shear_steps, 0);
+  EXPECT_TRUE(a.sheared);
+  EXPECT_EQ(b.shear_steps, 0);
+  EXPECT_FALSE(b.sheared);
+  EXPECT_EQ(a.gauge_plus, b.gauge_plus);
+  EXPECT_EQ(a.gauge_minus, b.gauge_minus);
+  EXPECT_EQ(a.gauge_plus_half, b.gauge_plus_half);
+  EXPECT_EQ(a.gauge_minus_half, b.gauge_minus_half);
+  EXPECT_EQ(a.steps, b.steps);
+}
+
+TEST(JointProbe, ShearProbeKeyMustBeABoolean) {
+  bpm::json j = {{"stress_min_Pa", 1e6}, {"stress_max_Pa", 5e6}, {"n_increments", 2},
+                 {"required_Pa", {5e6}}, {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 1000},
+                 {"damping", 0.7}, {"gauge_half_length_m", 5e-3},
+                 {"gauge_band_half_width_m", 1e-3}, {"probe_stress_Pa", 2e5},
+                 {"probe_equilibrium_ratio", 1e-6}, {"shear_probe", "no"}};
+  try {
+    bpm::JointCompressParams::from_json(j);
+    FAIL() << "a non-boolean shear_probe was accepted";
+  } catch (const bpm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'shear_probe' = \"no\""), std::string::npos) << e.what();
+  }
+}

@@ -47,6 +47,10 @@ struct JointCompressParams {
   // m, 0 for the whole specimen: the probe runs on the part above a cut this
   // far below the joint plane, held at the cut (joint_probe.cpp)
   double probe_depth = 0.0;
+  // key shear_probe (default true): also the +-probe_stress shear probe
+  // (K_s_inc); a study that reports no K_s skips it, about 40 % of a rough
+  // joint's compression (docs/joint_shear.md#the-static-shear-probe)
+  bool shear_probe = true;
   bool is_required(double stress) const;
   // schedule: n_increments stresses spaced geometrically from stress_min to
   // stress_max (denser at low stress), merged with the required stresses
@@ -74,6 +78,7 @@ struct ProbePoint {
   double shear_plus_half = 0.0, shear_minus_half = 0.0;  // m, at probe_ratio / 2
   long steps = 0, shear_steps = 0;
   std::size_t balls = 0;  // in the probed block (probe_block)
+  bool sheared = true;    // the shear probe ran (JointCompressParams::shear_probe)
 };
 
 // Called after each increment with the relaxed model and the load path's

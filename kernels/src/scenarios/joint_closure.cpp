@@ -112,7 +112,26 @@ std::vector<double> local_fit_tangent(const std::vector<double>& stress,
 
 namespace {
 
-// K_inc of the probes at the same stress, jointed and intact.
+// The shear probe's K_s_inc into `entry` and `metrics` (before K_inc: the files' order).
+void add_shear(const ProbePoint& pj, const ProbePoint& pi, json& entry, json& metrics,
+               const std::string& tag) {
+  // the shear offset grows with +dtau: the joint's extra offset
+  const double slip = (pj.shear_plus - pj.shear_minus) - (pi.shear_plus - pi.shear_minus);
+  const double slip_half = (pj.shear_plus_half - pj.shear_minus_half) -
+                           (pi.shear_plus_half - pi.shear_minus_half);
+  const double ks = slip > 0.0 ? 2.0 * pj.delta / slip : 0.0;
+  const double ks_half = slip_half > 0.0 ? 2.0 * pj.delta / slip_half : 0.0;
+  entry["shear"] = {{"slip_step_m", slip}, {"slip_step_half_ratio_m", slip_half},
+                    {"K_s_inc_Pa_per_m", ks}, {"K_s_inc_half_ratio_Pa_per_m", ks_half},
+                    {"noise_change", ks > 0.0 ? ks_half / ks - 1.0 : 0.0},
+                    {"intact_step_m", pi.shear_plus - pi.shear_minus},
+                    {"steps", pj.shear_steps + pi.shear_steps}};
+  metrics.push_back({{"name", "K_s_inc_" + tag}, {"value", ks}, {"unit", "Pa/m"}});
+  metrics.push_back({{"name", "K_s_inc_noise_change_" + tag},
+                     {"value", entry["shear"]["noise_change"]}, {"unit", "1"}});
+}
+
+// K_inc of the probes at the same stress, jointed and intact (K_s_inc too when both sheared).
 json incremental_json(const std::vector<ProbePoint>& joint, const std::vector<ProbePoint>& intact,
                       json& metrics) {
   json out = json::array();
@@ -131,21 +150,8 @@ json incremental_json(const std::vector<ProbePoint>& joint, const std::vector<Pr
                      {"noise_change", k > 0.0 ? k_half / k - 1.0 : 0.0},
                      {"intact_step_m", pi.gauge_minus - pi.gauge_plus},
                      {"steps", pj.steps + pi.steps}, {"block_balls", pj.balls}});
-      // the shear offset grows with +dtau: the joint's extra offset
-      const double slip = (pj.shear_plus - pj.shear_minus) - (pi.shear_plus - pi.shear_minus);
-      const double slip_half = (pj.shear_plus_half - pj.shear_minus_half) -
-                               (pi.shear_plus_half - pi.shear_minus_half);
-      const double ks = slip > 0.0 ? 2.0 * pj.delta / slip : 0.0;
-      const double ks_half = slip_half > 0.0 ? 2.0 * pj.delta / slip_half : 0.0;
-      out.back()["shear"] = {{"slip_step_m", slip}, {"slip_step_half_ratio_m", slip_half},
-                             {"K_s_inc_Pa_per_m", ks}, {"K_s_inc_half_ratio_Pa_per_m", ks_half},
-                             {"noise_change", ks > 0.0 ? ks_half / ks - 1.0 : 0.0},
-                             {"intact_step_m", pi.shear_plus - pi.shear_minus},
-                             {"steps", pj.shear_steps + pi.shear_steps}};
       const std::string tag = stress_tag(pj.stress);
-      metrics.push_back({{"name", "K_s_inc_" + tag}, {"value", ks}, {"unit", "Pa/m"}});
-      metrics.push_back({{"name", "K_s_inc_noise_change_" + tag},
-                         {"value", out.back()["shear"]["noise_change"]}, {"unit", "1"}});
+      if (pj.sheared && pi.sheared) add_shear(pj, pi, out.back(), metrics, tag);
       metrics.push_back({{"name", "K_inc_" + tag}, {"value", k}, {"unit", "Pa/m"}});
       metrics.push_back({{"name", "K_inc_noise_change_" + tag},
                          {"value", out.back()["noise_change"]}, {"unit", "1"}});

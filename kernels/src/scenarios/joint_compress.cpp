@@ -19,7 +19,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
                           "equilibrium_ratio", "required_equilibrium_ratio",
                           "max_steps_per_increment", "static_solver", "load_predictor", "damping",
                           "gauge_half_length_m", "gauge_band_half_width_m", "probe_stress_Pa",
-                          "probe_equilibrium_ratio", "probe_depth_m"},
+                          "probe_equilibrium_ratio", "probe_depth_m", "shear_probe"},
                       "joint compression");
   JointCompressParams p;
   const double lo = require_positive(j, "stress_min_Pa", 1e10);
@@ -48,6 +48,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   // the probe must stay on the unloading side of the smallest required stress
   p.probe_stress = require_positive(j, "probe_stress_Pa", 0.5 * lo);
   p.probe_ratio = require_number(j, "probe_equilibrium_ratio", 1e-10, p.required_ratio);
+  p.shear_probe = optional_bool(j, "shear_probe", true);
   // the cut must lie below the gauge's lower band, with room to spare
   if (j.contains("probe_depth_m") && j.at("probe_depth_m") != 0) {
     const double lo = 2.0 * p.gauge_half_length;

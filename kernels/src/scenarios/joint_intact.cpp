@@ -26,10 +26,12 @@ json point_json(const CompressionPoint& c) {
 }
 
 json probe_json(const ProbePoint& q) {
-  return {{"stress_Pa", q.stress}, {"delta_Pa", q.delta},
-          {"gauge_m", {q.gauge_plus, q.gauge_minus, q.gauge_plus_half, q.gauge_minus_half}},
-          {"shear_m", {q.shear_plus, q.shear_minus, q.shear_plus_half, q.shear_minus_half}},
-          {"steps", q.steps}, {"shear_steps", q.shear_steps}, {"balls", q.balls}};
+  json j = {{"stress_Pa", q.stress}, {"delta_Pa", q.delta},
+            {"gauge_m", {q.gauge_plus, q.gauge_minus, q.gauge_plus_half, q.gauge_minus_half}},
+            {"shear_m", {q.shear_plus, q.shear_minus, q.shear_plus_half, q.shear_minus_half}},
+            {"steps", q.steps}, {"shear_steps", q.shear_steps}, {"balls", q.balls}};
+  if (!q.sheared) j["sheared"] = false;  // files with the shear probe keep their bytes
+  return j;
 }
 
 ProbePoint probe_from(const json& j) {
@@ -43,13 +45,14 @@ ProbePoint probe_from(const json& j) {
   q.shear_plus = s.at(0), q.shear_minus = s.at(1), q.shear_plus_half = s.at(2),
   q.shear_minus_half = s.at(3);
   q.steps = j.at("steps"), q.shear_steps = j.at("shear_steps"), q.balls = j.at("balls");
+  q.sheared = j.value("sheared", true);
   return q;
 }
 
 }  // namespace
 
 json intact_conditions(const Model& intact, double joint_y, const JointCompressParams& p) {
-  return {{"n_particles", intact.particles.size()},
+  json c = {{"n_particles", intact.particles.size()},
           {"specimen_fingerprint", fingerprint(intact.particles)},
           {"joint_y_m", joint_y},
           {"stresses_Pa", p.stresses},
@@ -65,6 +68,8 @@ json intact_conditions(const Model& intact, double joint_y, const JointCompressP
           {"probe_stress_Pa", p.probe_stress},
           {"probe_equilibrium_ratio", p.probe_ratio},
           {"probe_depth_m", p.probe_depth}};
+  if (!p.shear_probe) c["shear_probe"] = false;  // as in probe_json
+  return c;
 }
 
 void save_intact_reference(const std::string& dir, const json& conditions,

@@ -123,7 +123,9 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
     }
     if (sign > 0) unload = mirrored(probe, block);
   }
+  out.sheared = p.shear_probe;
   for (const double sign : {1.0, -1.0}) {  // shear, from the same relaxed block
+    if (!p.shear_probe) break;
     Model probe = block;
     settings.predicted = sign > 0 || !p.relax.predict_load ? nullptr : &unload;
     const std::string what = "in shear " + mpa(sign * p.probe_stress) + " at " + mpa(stress);
