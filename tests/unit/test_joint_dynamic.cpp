@@ -15,33 +15,16 @@
 #include "bpm/signal.hpp"
 #include "bpm/wave.hpp"
 #include "io_test_helpers.hpp"
+#include "joint_run_helpers.hpp"
 #include "physics_helpers.hpp"
 
 namespace {
 
 bpm::Model small_rock() { return bpm::test::small_bpm(0.015, 0.045, 5); }
 
-bpm::JointCompressParams compression(double stress) {
-  bpm::JointCompressParams c;
-  c.stresses = {stress};
-  c.relax.ratio = 1e-4;
-  c.relax.max_steps = 200000;
-  c.relax.damping = 0.7;
-  return c;
-}
+bpm::JointCompressParams compression(double stress) { return bpm::test::joint_compression(stress); }
 
-bpm::JointInjectParams inject_params() {
-  const bpm::json j = {
-      {"mode", "joint"}, {"stress_Pa", 5e6}, {"frequency_Hz", 200e3}, {"amplitude_m_s", 8.8e-3},
-      {"shift_periods", 1.5}, {"dt_s", 5e-8}, {"duration_s", 30e-6}, {"input_height_m", 0.002},
-      {"reflected_offset_m", 0.008}, {"top_offset_m", 0.002}, {"probes_per_section", 3},
-      {"absorb_cp_m_s", 4000.0}, {"absorb_cs_m_s", 2400.0}, {"record_every", 1},
-      {"snapshot_half_band_m", 0.003},
-      {"transition", {{"mass_scale_start", 100.0}, {"stages", 5}, {"steps_per_stage", 300},
-                      {"damping", 0.7}, {"decay_steps", 600}, {"quiet_steps", 300},
-                      {"quiet_fraction", 0.01}, {"max_rounds", 4}}}};
-  return bpm::JointInjectParams::from_json(j);
-}
+bpm::JointInjectParams inject_params() { return bpm::test::small_joint_inject_params(); }
 
 void cut(bpm::Model& rock) {
   const bpm::json jp = {{"height_fraction", 0.5}, {"band_half_width_m", 0.6e-3},
