@@ -40,9 +40,6 @@ bpm::JointInjectResult reference_run(bpm::Model& intact, const bpm::JointInjectP
     return bpm::run_joint_inject(intact, p, probes, heights, {}, true,
                                  {start_settled, settled.reference});
   }
-  if (!start_settled || !settled.reference.empty())
-    throw bpm::InputError("--reference-traces-from needs a settled --reference-state "
-                          "(--reference-settled or --from-settled) and no --settled-reference-state");
   bpm::JointInjectResult out;
   out.traces = bpm::shared_reference(bpm::load_traces(settled.reference_from), intact, p, probes,
                                      joint_run.traces, hj, settled.reference_from);
@@ -57,6 +54,11 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
   if (reference_state.empty() || reference_traces.empty() || snapshots.empty())
     throw bpm::InputError(
         "mode \"joint\" needs --reference-state, --reference-traces and --snapshots");
+  // refused before any run: the shared record stands for a run from a settled state
+  if (!settled.reference_from.empty() &&
+      (!(settled.from_settled || settled.reference_settled) || !settled.reference.empty()))
+    throw bpm::InputError("--reference-traces-from needs a settled --reference-state "
+                          "(--reference-settled or --from-settled) and no --settled-reference-state");
   const auto p = bpm::JointInjectParams::from_json(j);
   auto jointed = bpm::load_state(state);
   auto intact = bpm::load_state(reference_state);

@@ -151,6 +151,12 @@ std::vector<Case> cases() {
              {"unknown parameter 'absorb_c'"}),
       inject("InjectBadMode", text(with(inject_params(), "mode", "joints")),
              {"'mode' = \"joints\" is not joint"}),
+      // the shared intact record stands for a run from a settled state: refused before any run
+      {"InjectSharedRecordNeedsSettledReference", "dynamic-inject",
+       {{"w.json", text(with(inject_params(), "mode", "joint"))}, {"in.state", Catalogue::state}},
+       "--params w.json --state in.state --traces o.trace --summary s.json --reference-state "
+       "in.state --reference-traces r.trace --snapshots n.json --reference-traces-from in.state",
+       2, {"--reference-traces-from needs a settled --reference-state"}},
       inject("InjectTimestepAboveCritical", text(with(inject_params(), "dt_s", 1e-6)),
              {"dt = 1e-06 s", "critical timestep", "allowed range (0, "}),
 
