@@ -18,6 +18,12 @@ import roughness_params
 import roughness_summary
 
 ROUGH_DIR = f"{RESULTS}/roughness"
+# Threads of the study's runs after the flat joint's compression, which every other run waits
+# for and keeps two: the study is some 250 independent runs, and two one-thread runs side by
+# side step 16 % more balls a second than one run on two threads (the 45,000-ball specimen:
+# 2 x 1,250 against 2,150 steps/s in compress, 2 x 1,540 against 2,630 in dynamic-inject). The
+# bytes do not depend on the thread count (tests/unit/test_thread_determinism.cpp).
+ROUGH_THREADS = 1
 ROUGH_JOINTS = roughness_params.joint_labels(config)
 ROUGH_ONLY = [j for j in ROUGH_JOINTS if j != roughness_params.FLAT]
 # the frequency series' stresses (joint.frequency_series) when roughness.frequency_series is on
@@ -78,7 +84,7 @@ rule roughness_compress:
         f"{ROUGH_DIR}/compress/{{rough}}/log",
     params:
         resolved=lambda w: roughness_params.compress_params(config, w.rough),
-    threads: 2
+    threads: ROUGH_THREADS
     resources:
         mem_mb=4000,
         runtime=60,
@@ -138,7 +144,7 @@ rule roughness_inject_flat:
     params:
         static=lambda w: study_params.joint_inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
-    threads: 2
+    threads: ROUGH_THREADS
     resources:
         mem_mb=2000,
         runtime=30,
@@ -166,7 +172,7 @@ rule roughness_inject:
     params:
         static=lambda w: study_params.joint_inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
-    threads: 2
+    threads: ROUGH_THREADS
     resources:
         mem_mb=2000,
         runtime=30,

@@ -28,7 +28,7 @@ rule roughness_inject_keep:
     params:
         static=lambda w: study_params.joint_inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
-    threads: 2
+    threads: ROUGH_THREADS
     resources:
         mem_mb=2000,
         runtime=30,
@@ -66,7 +66,7 @@ rule roughness_series_inject:
         static=lambda w: study_params.joint_inject_static(config, w.jstress,
                                                           series_frequency(w.sfreq)),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
-    threads: 2
+    threads: ROUGH_THREADS
     resources:
         mem_mb=2000,
         runtime=30,
