@@ -11,6 +11,8 @@
 // the joint run around the joint while the wave crosses it. --probes-from
 // and --reference-traces-from share one intact record between the joints of
 // one specimen (bpm/joint_shared_reference.hpp).
+#include <filesystem>
+
 #include "app_main.hpp"
 #include "bpm/io.hpp"
 #include "bpm/joint_dynamic.hpp"
@@ -78,7 +80,17 @@ bpm::json run_joint_mode(const bpm::json& j, const std::string& state,
                                           t_joint + 0.5 / p.frequency};
   auto joint_run = bpm::run_joint_inject(jointed, p, probes, {}, snap_times, true,
                                          {settled.from_settled, settled.joint});
-  auto ref_run = reference_run(intact, p, probes, joint_run, hj, settled);
+  // the joint run wrote its settled state: a refusal or a stop from here on takes it back
+  auto ref_run = [&] {
+    try {
+      return reference_run(intact, p, probes, joint_run, hj, settled);
+    } catch (...) {
+      std::error_code ec;
+      for (const auto* path : {&settled.joint, &settled.reference})
+        if (!path->empty()) std::filesystem::remove(*path, ec);
+      throw;
+    }
+  }();
   ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
 
   bpm::save_traces(traces, joint_run.traces);

@@ -36,6 +36,13 @@ json uniaxial() {
   return {{"mode", "uniaxial"}, {"stresses_Pa", {1e6, 2e6}}, {"equilibrium_ratio", 1e-3},
           {"damping", 0.7}, {"max_steps_per_increment", 1000}};
 }
+// joint mode's compression object (the joint's own keys are read after it)
+json joint_compression() {
+  return {{"stress_min_Pa", 1e6}, {"stress_max_Pa", 5e6}, {"n_increments", 2},
+          {"required_Pa", {5e6}}, {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 1000},
+          {"damping", 0.7}, {"gauge_half_length_m", 5e-3}, {"gauge_band_half_width_m", 1e-3},
+          {"probe_stress_Pa", 2e5}, {"probe_equilibrium_ratio", 1e-6}};
+}
 Case compress(const std::string& name, const std::function<std::string()>& params,
               std::vector<std::string> needles) {
   return {name, "compress", {{"c.json", params}, {"in.state", Catalogue::state}},
@@ -126,6 +133,10 @@ std::vector<Case> cases() {
                {"'static_solver' = \"cg\"", "fire, local_damping"}),
       compress("CompressLoadPredictorNotBoolean", text(with(uniaxial(), "load_predictor", "yes")),
                {"'load_predictor' = \"yes\"", "true or false"}),
+      compress("CompressShearProbeNotBoolean",
+               text({{"mode", "joint"}, {"joint", json::object()},
+                     {"compression", with(joint_compression(), "shear_probe", "no")}}),
+               {"'shear_probe' = \"no\"", "true or false"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
       compress("CompressNumberOverflow",

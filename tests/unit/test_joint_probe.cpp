@@ -96,17 +96,3 @@ TEST(JointProbe, ShearProbeOffLeavesTheNormalProbeAsItIs) {
   EXPECT_EQ(a.gauge_minus_half, b.gauge_minus_half);
   EXPECT_EQ(a.steps, b.steps);
 }
-
-TEST(JointProbe, ShearProbeKeyMustBeABoolean) {
-  bpm::json j = {{"stress_min_Pa", 1e6}, {"stress_max_Pa", 5e6}, {"n_increments", 2},
-                 {"required_Pa", {5e6}}, {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 1000},
-                 {"damping", 0.7}, {"gauge_half_length_m", 5e-3},
-                 {"gauge_band_half_width_m", 1e-3}, {"probe_stress_Pa", 2e5},
-                 {"probe_equilibrium_ratio", 1e-6}, {"shear_probe", "no"}};
-  try {
-    bpm::JointCompressParams::from_json(j);
-    FAIL() << "a non-boolean shear_probe was accepted";
-  } catch (const bpm::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'shear_probe' = \"no\""), std::string::npos) << e.what();
-  }
-}

@@ -97,6 +97,16 @@ TEST(JointSharedReference, AnotherJointsIntactRecordIsTheOneItsOwnRunWouldWrite)
   auto elsewhere = run_b.traces;
   elsewhere.meta["sections"][1]["ball_ids"][0] = 0xFFFFFFFFu;
   refused(p, elsewhere, "sections[1].ball_ids");
+  // a record of probe balls the joint does not have (cut away, or another specimen)
+  auto foreign = run_a.traces;
+  foreign.meta["sections"][0]["ball_ids"][0] = 0xFFFFFFFFu;
+  try {
+    bpm::probes_from_record(b, foreign, "a.bin");
+    ADD_FAILURE() << "a record of a ball the joint lacks was accepted";
+  } catch (const bpm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a.bin: probe ball 4294967295 is not in --state"),
+              std::string::npos) << e.what();
+  }
   // a record made after another transition (the one A's jointed run settled)
   try {
     bpm::shared_reference(run_a.traces, bpm::load_state(dir / "settled.bin"), p, probes_b,

@@ -76,6 +76,29 @@ Displacement block_part(const Model& m, const Displacement& d, const Model& bloc
   return out;
 }
 
+// The shear probe of probe_increment on the same relaxed block: +dtau, then
+// -dtau from the mirror image of +dtau's displacement.
+void probe_shear(const Model& block, double stress, const JointCompressParams& p,
+                 RelaxSettings settings, ProbePoint& out) {
+  Displacement unload;
+  for (const double sign : {1.0, -1.0}) {
+    Model probe = block;
+    settings.predicted = sign > 0 || !p.relax.predict_load ? nullptr : &unload;
+    const std::string what = "in shear " + mpa(sign * p.probe_stress) + " at " + mpa(stress);
+    Stepper stepper(probe, static_step_settings(p.relax.damping),
+                    shear_probe_boundaries(probe, stress, sign * p.probe_stress));
+    double* shear[2] = {sign > 0 ? &out.shear_plus : &out.shear_minus,
+                        sign > 0 ? &out.shear_plus_half : &out.shear_minus_half};
+    for (int half = 0; half < 2; ++half) {
+      out.shear_steps +=
+          relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio, what).steps;
+      settings.predicted = nullptr;
+      *shear[half] = gauge_shear(probe);
+    }
+    if (sign > 0) unload = mirrored(probe, block);
+  }
+}
+
 }  // namespace
 
 Model probe_block(const Model& m, double joint_y, double depth) {
@@ -124,23 +147,7 @@ ProbePoint probe_increment(const Model& m, double stress, const JointCompressPar
     if (sign > 0) unload = mirrored(probe, block);
   }
   out.sheared = p.shear_probe;
-  for (const double sign : {1.0, -1.0}) {  // shear, from the same relaxed block
-    if (!p.shear_probe) break;
-    Model probe = block;
-    settings.predicted = sign > 0 || !p.relax.predict_load ? nullptr : &unload;
-    const std::string what = "in shear " + mpa(sign * p.probe_stress) + " at " + mpa(stress);
-    Stepper stepper(probe, static_step_settings(p.relax.damping),
-                    shear_probe_boundaries(probe, stress, sign * p.probe_stress));
-    double* shear[2] = {sign > 0 ? &out.shear_plus : &out.shear_minus,
-                        sign > 0 ? &out.shear_plus_half : &out.shear_minus_half};
-    for (int half = 0; half < 2; ++half) {
-      out.shear_steps +=
-          relax_to(stepper, settings, half ? 0.5 * p.probe_ratio : p.probe_ratio, what).steps;
-      settings.predicted = nullptr;
-      *shear[half] = gauge_shear(probe);
-    }
-    if (sign > 0) unload = mirrored(probe, block);
-  }
+  if (out.sheared) probe_shear(block, stress, p, settings, out);
   out.balls = block.particles.size();
   return out;
 }
