@@ -35,7 +35,7 @@ const Mode& find_mode(const std::string& name) {
     if (name == m.name) return m;
     known += (known.empty() ? "" : ", ") + std::string(m.name);
   }
-  throw bpm::InputError("parameter 'mode' = \"" + name + "\" is not one of " + known);
+  throw bpm::ParamError("parameter 'mode' = \"" + name + "\" is not one of " + known);
 }
 
 }  // namespace

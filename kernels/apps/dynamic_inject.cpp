@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     if (j.contains("mode")) {
       const std::string mode = bpm::require_string(j, "mode");
       if (mode != "joint")
-        throw bpm::InputError("parameter 'mode' = \"" + mode +
+        throw bpm::ParamError("parameter 'mode' = \"" + mode +
                               "\" is not joint (leave 'mode' out for the wave test)");
       bpm::write_json_atomically(
           summary, run_joint_mode(j, state, reference_state, traces, reference_traces, snapshots,

@@ -40,11 +40,11 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& p
   const auto ref = static_cast<std::size_t>(bpm::require_integer(j, "reference_section", 0, nmax));
   if (!j.contains("speed_sections") || !j["speed_sections"].is_array() ||
       j["speed_sections"].size() != 2)
-    throw bpm::InputError("parameter 'speed_sections' must be a list of two section indices");
+    throw bpm::ParamError("parameter 'speed_sections' must be a list of two section indices");
   const bpm::json pair{{"a", j["speed_sections"][0]}, {"b", j["speed_sections"][1]}};
   const auto a = static_cast<std::size_t>(bpm::require_integer(pair, "a", 0, nmax));
   const auto b = static_cast<std::size_t>(bpm::require_integer(pair, "b", 0, nmax));
-  if (a == b) throw bpm::InputError("parameter 'speed_sections' needs two different sections");
+  if (a == b) throw bpm::ParamError("parameter 'speed_sections' needs two different sections");
 
   std::vector<double> heights, probes, t_peak, t_xcorr, amp, ratio;
   // the wave's motion: vy for a P wave, vx for an S wave (the traces' polarization)
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
       if (reference.empty()) throw bpm::InputError("mode \"reflection\" needs --reference");
       bpm::write_json_atomically(out, reflection(t, bpm::load_traces(reference), j));
     } else {
-      throw bpm::InputError("parameter 'mode' = \"" + mode +
+      throw bpm::ParamError("parameter 'mode' = \"" + mode +
                             "\" is not one of speed, joint, reflection");
     }
   });

@@ -1,8 +1,10 @@
 // Bad-input catalogue, parameter files: for every executable a missing key,
 // a wrong type, an out-of-range number, a number no double holds (1e999), a
 // non-finite number spelt as a string, an unknown key and a bad enum string.
-// Each is refused with exit 2 and one line naming the key, the value and the
-// allowed range.
+// Each is refused with exit 2 and one line naming the file, the key, the
+// value and the allowed range.
+#include <algorithm>
+
 #include "catalogue_helpers.hpp"
 
 using namespace catalogue;
@@ -22,14 +24,24 @@ json with(json j, const std::string& key, const json& value) {
 // A value that appears once in a dump, replaced by raw JSON text.
 constexpr double kSentinel = 12345.5;
 
+// A bad value of a readable parameters file is named after that file
+// (app_main.hpp); a file that is not JSON names itself in its own words.
+std::vector<std::string> naming_file(std::vector<std::string> needles, const std::string& file) {
+  const bool unreadable = std::any_of(needles.begin(), needles.end(), [](const std::string& n) {
+    return n == "not valid JSON";
+  });
+  if (!unreadable) needles.push_back(": error: " + file + ": ");
+  return needles;
+}
+
 Case packing(const std::string& name, const json& j, std::vector<std::string> needles) {
   return {name, "packing", {{"p.json", text(j)}}, "--params p.json --out o.state --report r.json",
-          2, std::move(needles)};
+          2, naming_file(std::move(needles), "p.json")};
 }
 Case packing_spelt(const std::string& name, const std::string& key, const std::string& raw,
                    std::vector<std::string> needles) {
   return {name, "packing", {{"p.json", spelt(with(packing_params(), key, kSentinel), "12345.5", raw)}},
-          "--params p.json --out o.state --report r.json", 2, std::move(needles)};
+          "--params p.json --out o.state --report r.json", 2, naming_file(std::move(needles), "p.json")};
 }
 
 json uniaxial() {
@@ -46,21 +58,21 @@ json joint_compression() {
 Case compress(const std::string& name, const std::function<std::string()>& params,
               std::vector<std::string> needles) {
   return {name, "compress", {{"c.json", params}, {"in.state", Catalogue::state}},
-          "--params c.json --state in.state --out-dir out", 2, std::move(needles)};
+          "--params c.json --state in.state --out-dir out", 2, naming_file(std::move(needles), "c.json")};
 }
 
 Case inject(const std::string& name, const std::function<std::string()>& params,
             std::vector<std::string> needles) {
   return {name, "dynamic-inject", {{"w.json", params}, {"in.state", Catalogue::state}},
           "--params w.json --state in.state --traces o.trace --summary s.json", 2,
-          std::move(needles)};
+          naming_file(std::move(needles), "w.json")};
 }
 
 Case extract(const std::string& name, const std::function<std::string()>& params,
              std::vector<std::string> needles) {
   return {name, "extract-waves", {{"x.json", params}, {"in.trace", Catalogue::trace}},
           "--params x.json --traces in.trace --reference in.trace --out o.json", 2,
-          std::move(needles)};
+          naming_file(std::move(needles), "x.json")};
 }
 json joint_extract() {
   return {{"mode", "joint"},       {"input_section", 0},    {"reflected_section", 1},
@@ -74,7 +86,7 @@ json ddt() { return {{"rho_kg_m3", 2977.0}, {"c_p_m_s", 5000.0}, {"band_fraction
 Case fit(const std::string& name, const std::function<std::string()>& params,
          std::vector<std::string> needles) {
   return {name, "fit-ddt", {{"f.json", params}}, "--params f.json --waves none.json --out o.json",
-          2, std::move(needles)};
+          2, naming_file(std::move(needles), "f.json")};
 }
 // Good parameters, a bad waves file.
 Case fit_waves(const std::string& name, const json& waves, std::vector<std::string> needles) {

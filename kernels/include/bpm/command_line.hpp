@@ -27,6 +27,9 @@ class CommandLine {
   Option* add_option(const std::string& name, std::string& target, const std::string& help);
   void add_flag(const std::string& name, bool& target, const std::string& help);
   const std::string& name() const { return name_; }
+  // The path given to the option named "--params", empty if none: the file
+  // a ParamError's message is about (app_main.hpp).
+  const std::string& params_file() const;
 
   // Parses argv into the targets. Returns -1 to go on, or the exit code to
   // leave with: 0 after --help (printed), 2 after a bad command line (one
@@ -37,6 +40,7 @@ class CommandLine {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string name_;
+  const std::string* params_file_ = nullptr;  // the "--params" target
 };
 
 }  // namespace bpm

@@ -14,6 +14,12 @@ using json = nlohmann::json;
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// A bad value of the parameters file (a missing, unknown, out-of-range or
+// inconsistent key): the executables put that file's path in front of the
+// message (app_main.hpp), which the readers deep inside a run cannot know.
+struct ParamError : InputError {
+  using InputError::InputError;
+};
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 

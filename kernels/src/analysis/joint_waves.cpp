@@ -19,7 +19,7 @@ JointWaveParams JointWaveParams::from_json(const json& j) {
       static_cast<std::size_t>(require_integer(j, "transmitted_section", 0, 1000));
   if (p.input_section == p.reflected_section || p.input_section == p.transmitted_section ||
       p.reflected_section == p.transmitted_section)
-    throw InputError("parameters 'input_section', 'reflected_section', 'transmitted_section' "
+    throw ParamError("parameters 'input_section', 'reflected_section', 'transmitted_section' "
                      "must be three different sections");
   p.joint_height = require_positive(j, "joint_height_m", 100.0);
   const auto speed = require_wave_speed(j);
@@ -44,7 +44,7 @@ Window window_at(const Traces& t, double t_from, double length, const char* what
   Window w;
   w.n = static_cast<std::size_t>(std::llround(length / t.dt));
   const long long s = std::llround((t_from - t.t0) / t.dt);
-  if (w.n < 8) throw InputError("parameter 'window_length_s' spans fewer than 8 samples");
+  if (w.n < 8) throw ParamError("parameter 'window_length_s' spans fewer than 8 samples");
   if (s < 0 || static_cast<std::size_t>(s) + w.n > t.samples())
     throw InputError(std::string("the ") + what + " window [" + std::to_string(t_from) + ", " +
                      std::to_string(t_from + length) + "] s lies outside the record [" +
@@ -205,9 +205,9 @@ double joint_spring_for_stiffness(double K, double k_rock, double spacing) {
 Model build_linear_interface_lattice(const LatticeParams& lp, double k_joint,
                                      double joint_height, LinearInterface* info) {
   if (lp.kind != "rectangular")
-    throw InputError("the linear interface needs a rectangular lattice, not " + lp.kind);
+    throw ParamError("the linear interface needs a rectangular lattice, not " + lp.kind);
   if (!(k_joint > 0.0 && k_joint < lp.rock.kn))
-    throw InputError("k_joint must lie in (0, kn) for a softer interface");
+    throw ParamError("k_joint must lie in (0, kn) for a softer interface");
   Model m = build_lattice(lp);
   auto& p = m.particles;
   const Box b = bounding_box(p);

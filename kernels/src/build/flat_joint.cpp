@@ -122,7 +122,7 @@ std::size_t install_joint_law(Model& m, const std::vector<long>& row, long k,
 Model build_flat_joint_lattice(const LatticeParams& lp, const FlatJointParams& fj,
                                FlatJoint* info) {
   if (!(fj.d_ki > 0.0 && fj.d_ki < 1.0))
-    throw InputError("d_ki must lie in (0, 1) for a joint softer than the rock");
+    throw ParamError("d_ki must lie in (0, 1) for a joint softer than the rock");
   Model m = build_mirror_column(lp);
   const double r = lp.radius, a = row_spacing(r);
   const auto row = row_of_balls(m, r);

@@ -15,7 +15,7 @@ GenesisMethod method_of(const json& j) {
   const auto name = require_string(j, "genesis");
   if (name == "radius_scaling") return GenesisMethod::radius_scaling;
   if (name == "vessel_servo") return GenesisMethod::vessel_servo;
-  throw InputError("'genesis' = \"" + name + "\" (allowed: \"radius_scaling\", \"vessel_servo\")");
+  throw ParamError("'genesis' = \"" + name + "\" (allowed: \"radius_scaling\", \"vessel_servo\")");
 }
 
 // Each method sets N from its own porosity key; the other one is refused,
@@ -25,7 +25,7 @@ double porosity_of(const json& j, GenesisMethod method) {
   const char* used = scaling ? "initial_porosity" : "porosity";
   const char* other = scaling ? "porosity" : "initial_porosity";
   if (j.contains(other))
-    throw InputError(std::string("'") + other + "' is not a key of genesis \"" +
+    throw ParamError(std::string("'") + other + "' is not a key of genesis \"" +
                      (scaling ? "radius_scaling" : "vessel_servo") + "\" (it uses '" + used + "')");
   // radius_scaling: n0 counts overlaps, so it may lie below the densest
   // packing; at 0.02 the grown disks overlap by about 8 % of a radius, the
@@ -51,7 +51,7 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.r_min = require_positive(j, "radius_min_m", 1.0);
   p.r_max = require_positive(j, "radius_max_m", 1.0);
   if (p.r_min > p.r_max)
-    throw InputError("radius range is empty: 'radius_min_m' = " + number_text(p.r_min) +
+    throw ParamError("radius range is empty: 'radius_min_m' = " + number_text(p.r_min) +
                      " exceeds 'radius_max_m' = " + number_text(p.r_max) +
                      " (allowed: radius_min_m <= radius_max_m)");
   // A vessel must hold at least one of the largest disks across each side.
@@ -69,7 +69,7 @@ GenesisParams GenesisParams::from_json(const json& j) {
   p.seed = static_cast<std::uint64_t>(require_integer(j, "seed", 0, (1LL << 53)));
   const std::size_t n = p.particle_count();
   if (n < 2 || n > 5'000'000)
-    throw InputError("the vessel " + number_text(p.width) + " m x " + number_text(p.height) + " m holds " +
+    throw ParamError("the vessel " + number_text(p.width) + " m x " + number_text(p.height) + " m holds " +
                      std::to_string(n) + " disks at porosity " + number_text(p.porosity) +
                      " (allowed: 2 to 5000000 disks)");
   return p;

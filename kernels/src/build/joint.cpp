@@ -22,7 +22,7 @@ JointParams JointParams::from_json(const json& j, const Model& rock) {
   p.wall_gap = require_positive(j, "wall_gap_m", 0.5 * b.height());
   const std::string d = require_string(j, "deletion");
   if (d != "nearer" && d != "fewest")
-    throw InputError("parameter 'deletion' = \"" + d + "\" is not one of nearer, fewest");
+    throw ParamError("parameter 'deletion' = \"" + d + "\" is not one of nearer, fewest");
   p.deletion = d == "fewest" ? JointParams::Deletion::kFewest : JointParams::Deletion::kNearer;
   p.law = {rock_law->p.kn,
            rock_law->p.ks,
@@ -32,7 +32,7 @@ JointParams JointParams::from_json(const json& j, const Model& rock) {
            require_number(j, "friction", 0.0, 10.0)};
   if (j.contains("profile")) p.profile = JointProfile::from_json(j.at("profile"), b.width());
   if (j.contains("upper_offset_m")) {
-    if (!p.profile) throw InputError("parameter 'upper_offset_m' shifts a 'profile', and none is given");
+    if (!p.profile) throw ParamError("parameter 'upper_offset_m' shifts a 'profile', and none is given");
     p.upper_offset = require_number(j, "upper_offset_m", -b.width(), b.width());
   }
   return p;

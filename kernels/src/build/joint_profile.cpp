@@ -71,7 +71,7 @@ JointProfile JointProfile::flat(double width_m) {
 
 JointProfile JointProfile::sines(double width_m, SineParams s) {
   if (s.amplitudes_m.size() != s.wavelengths_m.size() || s.phases_rad.size() != s.wavelengths_m.size())
-    throw InputError("a sines profile needs as many amplitudes and phases as wavelengths");
+    throw ParamError("a sines profile needs as many amplitudes and phases as wavelengths");
   JointProfile p;
   p.kind_ = ProfileKind::kSines;
   p.width_m_ = width_m;
@@ -85,13 +85,13 @@ JointProfile JointProfile::sines(double width_m, SineParams s) {
 JointProfile JointProfile::self_affine(double width_m, const SelfAffineParams& a) {
   const auto [m_lo, m_hi] = band_indices(width_m, a);
   if (m_lo > m_hi)
-    throw InputError("no wavelength width/m (width " + number_text(width_m) +
+    throw ParamError("no wavelength width/m (width " + number_text(width_m) +
                      " m) lies between 'shortest_wavelength_m' = " +
                      number_text(a.shortest_wavelength_m) + " and 'longest_wavelength_m' = " +
                      number_text(a.longest_wavelength_m));
   const std::size_t n = grid_size(m_hi);
   if (n > kMaxProfileSamples)
-    throw InputError("parameter 'shortest_wavelength_m' = " + number_text(a.shortest_wavelength_m) +
+    throw ParamError("parameter 'shortest_wavelength_m' = " + number_text(a.shortest_wavelength_m) +
                      " needs more than " + std::to_string(kMaxProfileSamples) + " samples");
   std::mt19937_64 rng(a.seed);
   std::vector<std::complex<double>> spectrum(n / 2 + 1, 0.0);

@@ -21,7 +21,7 @@ std::vector<double> positive_list(const json& j, const std::string& key, double 
 
 void require_same_length(const std::vector<double>& v, const std::string& key, std::size_t n) {
   if (v.size() != n)
-    throw InputError("parameter '" + key + "' has " + std::to_string(v.size()) +
+    throw ParamError("parameter '" + key + "' has " + std::to_string(v.size()) +
                      " values; 'wavelengths_m' has " + std::to_string(n));
 }
 
@@ -60,14 +60,14 @@ JointProfile file_from_json(const json& j, double width_m) {
   try {
     return JointProfile::tabulated(width_m, std::move(points.x_m), std::move(points.z_m));
   } catch (const InputError& e) {
-    throw InputError("parameter 'path' = \"" + path + "\": " + e.what());
+    throw ParamError("parameter 'path' = \"" + path + "\": " + e.what());
   }
 }
 
 }  // namespace
 
 JointProfile JointProfile::from_json(const json& j, double width_m) {
-  if (!j.is_object()) throw InputError("the joint profile parameters must be a JSON object");
+  if (!j.is_object()) throw ParamError("the joint profile parameters must be a JSON object");
   const std::string kind = require_string(j, "kind");
   if (kind == "flat") {
     reject_unknown_keys(j, {"kind"}, "flat profile");
@@ -76,7 +76,7 @@ JointProfile JointProfile::from_json(const json& j, double width_m) {
   if (kind == "sines") return sines_from_json(j, width_m);
   if (kind == "self_affine") return self_affine_from_json(j, width_m);
   if (kind == "file") return file_from_json(j, width_m);
-  throw InputError("parameter 'kind' = \"" + kind + "\" is not one of flat, sines, self_affine, file");
+  throw ParamError("parameter 'kind' = \"" + kind + "\" is not one of flat, sines, self_affine, file");
 }
 
 SampledProfile read_profile_file(const std::string& path) {

@@ -15,7 +15,7 @@ void check_periodic_width(const LatticeParams& p) {
   const double d = 2.0 * p.radius, n = std::round(p.width / d);
   if (n >= 4.0 && std::abs(p.width - n * d) <= 1e-9 * p.width) return;
   const double lo = std::max(4.0, std::floor(p.width / d)), hi = std::max(lo + 1.0, std::ceil(p.width / d));
-  throw InputError("parameter 'width_m' = " + number_text(p.width) +
+  throw ParamError("parameter 'width_m' = " + number_text(p.width) +
                    " is not a whole number of disk diameters, which 'periodic_x' needs: "
                    "width_m = n * 2 radius_m with n >= 4, e.g. " + number_text(lo * d) + " or " +
                    number_text(hi * d));
@@ -47,7 +47,7 @@ LatticeParams LatticeParams::from_json(const json& j) {
   LatticeParams p;
   p.kind = require_string(j, "kind");
   if (p.kind != "rectangular" && p.kind != "hexagonal")
-    throw InputError("parameter 'kind' = \"" + p.kind +
+    throw ParamError("parameter 'kind' = \"" + p.kind +
                      "\" is not one of rectangular, hexagonal");
   p.radius = require_positive(j, "radius_m", 1.0);
   p.width = require_number(j, "width_m", 2.0 * p.radius, 100.0);

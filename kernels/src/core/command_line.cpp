@@ -27,7 +27,13 @@ CommandLine::Option* CommandLine::add_option(const std::string& name, std::strin
                                              const std::string& help) {
   Option& o = impl_->options.emplace_back();
   o.option_ = impl_->app.add_option(name, target, help);
+  if (name == "--params") params_file_ = &target;
   return &o;
+}
+
+const std::string& CommandLine::params_file() const {
+  static const std::string none;
+  return params_file_ ? *params_file_ : none;
 }
 
 void CommandLine::add_flag(const std::string& name, bool& target, const std::string& help) {

@@ -18,7 +18,7 @@ ContactLaw parse(const std::string& name, const json& params) {
   if constexpr (I == kLawCount) {
     std::string known;
     for (const char* n : law_names()) known += (known.empty() ? "" : ", ") + std::string(n);
-    throw InputError("unknown contact law '" + name + "' (known: " + known + ")");
+    throw ParamError("unknown contact law '" + name + "' (known: " + known + ")");
   } else {
     using Law = std::variant_alternative_t<I, ContactLaw>;
     if (name == Law::kName) return Law{Law::Params::from_json(params)};

@@ -15,10 +15,10 @@ static std::string range_text(double lo, double hi, bool open_lo) {
 
 static double number_of(const json& j, const std::string& key) {
   if (!j.is_object() || !j.contains(key))
-    throw InputError("missing parameter '" + key + "'");
+    throw ParamError("missing parameter '" + key + "'");
   const auto& v = j.at(key);
   if (!v.is_number())
-    throw InputError("parameter '" + key + "' = " + v.dump() + " is not a number");
+    throw ParamError("parameter '" + key + "' = " + v.dump() + " is not a number");
   return v.get<double>();
 }
 
@@ -27,7 +27,7 @@ double require_number(const json& j, const std::string& key, double lo, double h
   if (!(v >= lo && v <= hi)) {
     std::ostringstream s;
     s << "parameter '" << key << "' = " << v << " is out of range " << range_text(lo, hi, false);
-    throw InputError(s.str());
+    throw ParamError(s.str());
   }
   return v;
 }
@@ -37,7 +37,7 @@ double require_positive(const json& j, const std::string& key, double hi) {
   if (!(v > 0.0 && v <= hi)) {
     std::ostringstream s;
     s << "parameter '" << key << "' = " << v << " is out of range " << range_text(0.0, hi, true);
-    throw InputError(s.str());
+    throw ParamError(s.str());
   }
   return v;
 }
@@ -47,7 +47,7 @@ double require_open(const json& j, const std::string& key, double lo, double hi)
   if (!(v > lo && v < hi)) {
     std::ostringstream s;
     s << "parameter '" << key << "' = " << v << " is out of range (" << lo << ", " << hi << ")";
-    throw InputError(s.str());
+    throw ParamError(s.str());
   }
   return v;
 }
@@ -57,7 +57,7 @@ long long require_integer(const json& j, const std::string& key, long long lo, l
   if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
     std::ostringstream s;
     s << "parameter '" << key << "' = " << v << " must be an integer in [" << lo << ", " << hi << "]";
-    throw InputError(s.str());
+    throw ParamError(s.str());
   }
   return static_cast<long long>(v);
 }
@@ -65,31 +65,31 @@ long long require_integer(const json& j, const std::string& key, long long lo, l
 WaveSpeed require_wave_speed(const json& j) {
   const bool p = j.contains("c_p_m_s"), s = j.contains("c_s_m_s");
   if (p == s)
-    throw InputError("give exactly one of 'c_p_m_s' (a P wave) and 'c_s_m_s' (an S wave), the "
+    throw ParamError("give exactly one of 'c_p_m_s' (a P wave) and 'c_s_m_s' (an S wave), the "
                      "speed of the wave analysed (m/s, in (0, 100000])");
   return {require_positive(j, p ? "c_p_m_s" : "c_s_m_s", 1e5), s};
 }
 
 std::string require_string(const json& j, const std::string& key) {
-  if (!j.is_object() || !j.contains(key)) throw InputError("missing parameter '" + key + "'");
+  if (!j.is_object() || !j.contains(key)) throw ParamError("missing parameter '" + key + "'");
   if (!j.at(key).is_string())
-    throw InputError("parameter '" + key + "' = " + j.at(key).dump() + " is not a string");
+    throw ParamError("parameter '" + key + "' = " + j.at(key).dump() + " is not a string");
   return j.at(key).get<std::string>();
 }
 
 bool optional_bool(const json& j, const std::string& key, bool fallback) {
   if (!j.is_object() || !j.contains(key)) return fallback;
   if (!j.at(key).is_boolean())
-    throw InputError("parameter '" + key + "' = " + j.at(key).dump() + " is not true or false");
+    throw ParamError("parameter '" + key + "' = " + j.at(key).dump() + " is not true or false");
   return j.at(key).get<bool>();
 }
 
 std::vector<double> require_number_list(const json& j, const std::string& key, double lo,
                                         double hi) {
-  if (!j.is_object() || !j.contains(key)) throw InputError("missing parameter '" + key + "'");
+  if (!j.is_object() || !j.contains(key)) throw ParamError("missing parameter '" + key + "'");
   const auto& v = j.at(key);
   if (!v.is_array() || v.empty())
-    throw InputError("parameter '" + key + "' = " + v.dump() + " is not a non-empty list");
+    throw ParamError("parameter '" + key + "' = " + v.dump() + " is not a non-empty list");
   std::vector<double> out;
   for (std::size_t k = 0; k < v.size(); ++k)
     out.push_back(require_number(json{{key + "[" + std::to_string(k) + "]", v[k]}},
@@ -99,13 +99,13 @@ std::vector<double> require_number_list(const json& j, const std::string& key, d
 
 void reject_unknown_keys(const json& j, const std::vector<std::string>& known,
                          const std::string& where) {
-  if (!j.is_object()) throw InputError("the " + where + " parameters must be a JSON object");
+  if (!j.is_object()) throw ParamError("the " + where + " parameters must be a JSON object");
   std::set<std::string> k(known.begin(), known.end());
   for (const auto& item : j.items())
     if (!k.count(item.key())) {
       std::string allowed;
       for (const auto& name : k) allowed += (allowed.empty() ? "" : ", ") + name;
-      throw InputError("unknown parameter '" + item.key() + "' in the " + where +
+      throw ParamError("unknown parameter '" + item.key() + "' in the " + where +
                        " parameters (allowed: " + allowed + ")");
     }
 }

@@ -24,7 +24,7 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
   for (double r : p.radius) r_min = std::min(r_min, r);
   skin_ = s_.skin > 0.0 ? s_.skin : 0.1 * (p.size() ? r_min : 1.0);
   if (!(s_.dt > 0.0) || !std::isfinite(s_.dt))
-    throw InputError("timestep dt = " + std::to_string(s_.dt) + " s must be positive");
+    throw ParamError("timestep dt = " + std::to_string(s_.dt) + " s must be positive");
   if (s_.check_every < 1) s_.check_every = 1;
   update_contacts(m_, skin_);
   layout();
@@ -33,7 +33,7 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
     std::ostringstream msg;
     msg << "timestep dt = " << s_.dt << " s exceeds the critical timestep " << dt_crit
         << " s of this model (allowed range (0, " << dt_crit << "])";
-    throw InputError(msg.str());
+    throw ParamError(msg.str());
   }
 }
 

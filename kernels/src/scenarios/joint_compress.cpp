@@ -54,7 +54,7 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
     const double lo = 2.0 * p.gauge_half_length;
     const double d = require_number(j, "probe_depth_m", -kInf, kInf);
     if (!(d >= lo && d <= 100.0))
-      throw InputError("parameter 'probe_depth_m' = " + number_text(d) + " is outside the allowed " +
+      throw ParamError("parameter 'probe_depth_m' = " + number_text(d) + " is outside the allowed " +
                        "values: 0 (the whole specimen) or [" + number_text(lo) + ", 100]");
     p.probe_depth = d;
   }
@@ -177,7 +177,7 @@ void add_gauge_bands(Model& m, double joint_y, const JointCompressParams& p) {
     }
   }
   if (n_up == 0 || n_low == 0)
-    throw InputError("the gauge bands at +-" + std::to_string(p.gauge_half_length) +
+    throw ParamError("the gauge bands at +-" + std::to_string(p.gauge_half_length) +
                      " m from the joint hold no ball: 'gauge_band_half_width_m' = " +
                      std::to_string(p.gauge_band) + " is too thin or the specimen too short");
 }
@@ -216,7 +216,7 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
   reject_unknown_keys(j, {"mode", "joint", "compression"}, "compress (joint mode)");
   for (const char* key : {"joint", "compression"})
     if (!j.contains(key) || !j.at(key).is_object())
-      throw InputError(std::string("missing parameter object '") + key + "'");
+      throw ParamError(std::string("missing parameter object '") + key + "'");
   const auto cp = JointCompressParams::from_json(j.at("compression"));
   const auto jp = JointParams::from_json(j.at("joint"), m);
   auto state_path = [&](const char* sub, double stress) {

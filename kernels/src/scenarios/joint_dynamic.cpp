@@ -27,7 +27,7 @@ JointInjectParams JointInjectParams::from_json(const json& j) {
   p.snapshot_half_band = require_number(j, "snapshot_half_band_m", 0.0, 100.0);
   p.polarization = polarization_from_json(j);
   if (!j.contains("transition") || !j.at("transition").is_object())
-    throw InputError("missing parameter object 'transition'");
+    throw ParamError("missing parameter object 'transition'");
   p.transition = TransitionSettings::from_json(j.at("transition"));
   return p;
 }

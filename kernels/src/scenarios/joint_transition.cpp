@@ -67,7 +67,7 @@ TransitionReport settled_transition(const Model& m, const JointInjectParams& p) 
   const json now = settling_conditions(p);
   for (const auto& [key, value] : now.items())
     if (!by.contains(key) || by.at(key) != value)
-      throw InputError("parameter '" + key + "' = " + value.dump() + " differs from the " +
+      throw ParamError("parameter '" + key + "' = " + value.dump() + " differs from the " +
                        (by.contains(key) ? by.at(key).dump() : std::string("(none)")) +
                        " the settled state was settled with: the allowed value is that one");
   TransitionReport r = TransitionReport::from_json(m.meta.at("settled_transition"));

@@ -68,7 +68,7 @@ StaticSolver static_solver_from_json(const json& j, StaticSolver fallback) {
   const std::string name = require_string(j, "static_solver");
   if (name == "fire") return StaticSolver::kFire;
   if (name == "local_damping") return StaticSolver::kLocalDamping;
-  throw InputError("parameter 'static_solver' = \"" + name + "\" is not one of fire, local_damping");
+  throw ParamError("parameter 'static_solver' = \"" + name + "\" is not one of fire, local_damping");
 }
 
 bool load_predictor_from_json(const json& j) { return optional_bool(j, "load_predictor", true); }

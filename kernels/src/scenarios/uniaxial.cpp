@@ -16,7 +16,7 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
   p.stresses = require_number_list(j, "stresses_Pa", 0.0, 1e10);
   for (std::size_t k = 1; k < p.stresses.size(); ++k)
     if (!(p.stresses[k] > p.stresses[k - 1]))
-      throw InputError("parameter 'stresses_Pa' must increase: entry " + std::to_string(k) +
+      throw ParamError("parameter 'stresses_Pa' must increase: entry " + std::to_string(k) +
                        " = " + std::to_string(p.stresses[k]) + " Pa is not above the one before");
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);

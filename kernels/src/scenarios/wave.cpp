@@ -29,7 +29,7 @@ Polarization polarization_from_json(const json& j) {
   if (!j.contains("polarization")) return Polarization::P;
   const std::string pol = require_string(j, "polarization");
   if (pol != "P" && pol != "S")
-    throw InputError("parameter 'polarization' = \"" + pol + "\" is not one of P, S");
+    throw ParamError("parameter 'polarization' = \"" + pol + "\" is not one of P, S");
   return pol == "S" ? Polarization::S : Polarization::P;
 }
 
@@ -40,7 +40,7 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
   pr.heights = heights;
   for (double h : heights) {
     if (h > b.height())
-      throw InputError("section at " + std::to_string(h) + " m lies above the specimen (height " +
+      throw ParamError("section at " + std::to_string(h) + " m lies above the specimen (height " +
                        std::to_string(b.height()) + " m)");
     std::vector<std::uint32_t> row;
     for (int k = 0; k < per_section; ++k) {
@@ -60,10 +60,10 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
 
 void check_shear_wave(const Model& m, double absorb_cs) {
   if (law_stiffness(m.laws.at(0), m.mean_radius()).shear <= 0.0)
-    throw InputError("parameter 'polarization' = \"S\" needs shear stiffness, but the rock's "
+    throw ParamError("parameter 'polarization' = \"S\" needs shear stiffness, but the rock's "
                      "ks_N_per_m is 0: a packing without shear springs carries no S wave (use \"P\")");
   if (absorb_cs <= 0.0)
-    throw InputError("parameter 'absorb_cs_m_s' = 0 leaves out the top's shear dashpot, which "
+    throw ParamError("parameter 'absorb_cs_m_s' = 0 leaves out the top's shear dashpot, which "
                      "'polarization' = \"S\" needs: set it to the packing's c_s (> 0)");
 }
 
