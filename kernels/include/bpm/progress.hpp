@@ -1,6 +1,9 @@
 // Progress of a long run on stderr: step, simulated time, steps per second, ETA.
+// A static stage (density-scaled, dt = 1 in scaled units) has no simulated
+// time: it calls update(step), and its line leaves the time out.
 #pragma once
 #include <chrono>
+#include <limits>
 #include <string>
 
 namespace bpm {
@@ -12,6 +15,7 @@ class Progress {
   void update(long step, double sim_time) {
     if ((step & 255) == 0) maybe_print(step, sim_time);
   }
+  void update(long step) { update(step, std::numeric_limits<double>::quiet_NaN()); }
   void finish(long step, double sim_time);
   double elapsed_s() const;
 

@@ -49,7 +49,7 @@ double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alp
   long k = 0, settled = 0;
   for (; k < max_cycles; ++k) {
     v.step(alpha);
-    progress.update(k, static_cast<double>(k));
+    progress.update(k);
     const double sx = v.contact_stress_xx(), sy = v.contact_stress_yy();
     const bool within = std::abs(sx - sigma0) <= 0.1 * sigma0 && std::abs(sy - sigma0) <= 0.1 * sigma0;
     settled += within ? 1 : 0;
@@ -88,7 +88,7 @@ double scale_radii_to_stress(Vessel& v, double sigma0, double tol, double alpha,
   long k = 0, settled = 0;
   for (; k < max_cycles; ++k) {
     v.step(alpha);
-    progress.update(k, static_cast<double>(k));
+    progress.update(k);
     const double p = v.contact_stress();
     const bool within = std::abs(p - sigma0) <= 0.1 * sigma0;
     settled += within ? 1 : 0;

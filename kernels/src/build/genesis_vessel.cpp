@@ -125,7 +125,7 @@ long Vessel::cycle(long max_steps, double tol, double alpha, const char* label) 
   while (k < max_steps) {
     step(alpha);
     ++k;
-    progress.update(k, static_cast<double>(k));
+    progress.update(k);
     if (k % 50 == 0 && mean_force_ratio() < tol) break;
   }
   return k;

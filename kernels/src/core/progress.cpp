@@ -1,5 +1,6 @@
 #include "bpm/progress.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace bpm {
@@ -23,8 +24,12 @@ void Progress::print(long step, double sim_time) {
   const double el = elapsed_s();
   const double rate = el > 0.0 ? step / el : 0.0;
   const double eta = rate > 0.0 ? (total_ - step) / rate : 0.0;
-  std::fprintf(stderr, "[%s] step %ld/%ld  t = %.4e s  %.0f steps/s  ETA %.1f s\n",
-               label_.c_str(), step, total_, sim_time, rate, eta);
+  if (!std::isnan(sim_time))  // a dynamic run: its simulated time
+    std::fprintf(stderr, "[%s] step %ld/%ld  t = %.4e s  %.0f steps/s  ETA %.1f s\n",
+                 label_.c_str(), step, total_, sim_time, rate, eta);
+  else  // static: the steps are not time; the ETA is that of the step limit
+    std::fprintf(stderr, "[%s] step %ld/%ld (static)  %.0f steps/s  ETA %.1f s at most\n",
+                 label_.c_str(), step, total_, rate, eta);
 }
 
 void Progress::finish(long step, double sim_time) {

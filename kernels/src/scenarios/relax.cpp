@@ -97,7 +97,7 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
     if (steer) steer->after_step();
     else if (r.predicted && out.steps == 0) s.stop_steering();
     ++out.steps;
-    progress.update(out.steps, static_cast<double>(out.steps));
+    progress.update(out.steps);
     if (out.steps < r.min_steps || out.steps % r.check_every != 0) continue;
     out.ratio = ratio_of(s, r);
     if (out.ratio < r.ratio) {
