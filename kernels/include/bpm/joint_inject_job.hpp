@@ -1,0 +1,36 @@
+// The joint mode of `dynamic-inject` as one call: the files it reads and
+// writes, and the run summary it returns.
+//
+// --state is the compressed jointed state; the reference is the intact
+// specimen compressed to the same stress_Pa (`compress` mode joint writes it
+// as states/intact/<stress>MPa.bin, bpm/joint_compress.hpp). Both runs get
+// the same transition and pulse and record at the same positions
+// (bpm/joint_dynamic.hpp); the traces are the inputs of `extract-waves` joint
+// mode, the snapshots the joint run's ball velocities around the joint while
+// the wave crosses it. probes_from and reference_from share one intact
+// record between the joints cut into one specimen
+// (bpm/joint_shared_reference.hpp).
+#pragma once
+#include <string>
+
+#include "bpm/params.hpp"
+
+namespace bpm {
+
+struct JointInjectFiles {
+  std::string state, reference_state;                 // read (BPMSTATE)
+  std::string traces, reference_traces, snapshots;   // written
+  bool from_settled = false;       // both input states are settled ones: no transition
+  bool reference_settled = false;  // the reference state alone is a settled one
+  std::string settled_joint, settled_reference;  // write the states as settled, if given
+  std::string probes_from;     // another joint run's traces: record at its balls
+  std::string reference_from;  // that run's intact record, checked, instead of the intact run
+};
+
+// Runs the joint and its reference and writes the traces and snapshots;
+// returns the summary (transitions, wall times, ns per particle-step). Bad
+// combinations of files are refused (InputError) before any run, and a
+// settled state written before a later refusal or stop is removed again.
+json run_joint_inject_job(const json& params, const JointInjectFiles& files);
+
+}  // namespace bpm
