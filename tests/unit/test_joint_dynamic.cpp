@@ -210,3 +210,29 @@ TEST(JointDynamic, AnSWaveCrossesTheJointAlongX) {
   EXPECT_GT(c_ratio, 0.0);
   EXPECT_LT(c_ratio, 0.71);
 }
+
+// Sections the specimen cannot hold are refused as parameter errors naming
+// the key, its value and the bound this joint sets (from its own geometry).
+TEST(JointDynamic, SectionsOutsideTheSpecimenAreRefused) {
+  auto rock = small_rock();
+  cut(rock);
+  const double hj = bpm::joint_line_height(rock);
+  const double height = bpm::bounding_box(rock.particles).height();
+  auto expect_refused = [&](const bpm::JointInjectParams& p, const std::string& key, double bound) {
+    try {
+      bpm::joint_probe_positions(rock, p);
+      ADD_FAILURE() << key << " was accepted";
+    } catch (const bpm::ParamError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("parameter '" + key + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find("allowed below " + bpm::number_text(bound)), std::string::npos) << what;
+    }
+  };
+  auto low = inject_params();
+  low.reflected_offset = hj - low.input_height + 1e-4;  // the reflected section under the input one
+  expect_refused(low, "reflected_offset_m", hj - low.input_height);
+  auto high = inject_params();
+  high.top_offset = height - hj + 1e-4;  // the transmitted section under the joint
+  expect_refused(high, "top_offset_m", height - hj);
+  EXPECT_NO_THROW(bpm::joint_probe_positions(rock, inject_params()));
+}

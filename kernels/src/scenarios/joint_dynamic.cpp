@@ -54,9 +54,16 @@ ProbePositions joint_probe_positions(const Model& jointed, const JointInjectPara
   const double hj = joint_line_height(jointed);
   const double hr = hj - p.reflected_offset, ht = b.height() - p.top_offset;
   if (hr <= p.input_height)
-    throw InputError("the reflected section (joint - reflected_offset_m = " + std::to_string(hr) +
-                     " m) is not above the input section");
-  if (ht <= hj) throw InputError("the transmitted section is not above the joint");
+    throw ParamError("parameter 'reflected_offset_m' = " + number_text(p.reflected_offset) +
+                     " puts the reflected section at " + number_text(hr) +
+                     " m, not above the input section at input_height_m = " +
+                     number_text(p.input_height) + " m: allowed below " +
+                     number_text(hj - p.input_height) + " m for this joint");
+  if (ht <= hj)
+    throw ParamError("parameter 'top_offset_m' = " + number_text(p.top_offset) +
+                     " puts the transmitted section at " + number_text(ht) +
+                     " m, not above the joint at " + number_text(hj) + " m: allowed below " +
+                     number_text(b.height() - hj) + " m");
   const Probes pr = choose_probes(jointed, {p.input_height, hr, ht}, p.probes_per_section);
   ProbePositions out;
   out.heights = pr.heights;
