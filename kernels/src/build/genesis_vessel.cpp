@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bpm/local_damping.hpp"
 #include "bpm/neighbours.hpp"
 #include "bpm/state.hpp"
 
@@ -97,8 +98,8 @@ void Vessel::step(double alpha) {
   double usum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     usum += std::sqrt(fx[i] * fx[i] + fy[i] * fy[i]);
-    const double gx = fx[i] - alpha * std::abs(fx[i]) * std::copysign(1.0, vx[i]);
-    const double gy = fy[i] - alpha * std::abs(fy[i]) * std::copysign(1.0, vy[i]);
+    const double gx = locally_damped(fx[i], vx[i], alpha);
+    const double gy = locally_damped(fy[i], vy[i], alpha);
     vx[i] += gx * inv_m;
     vy[i] += gy * inv_m;
     x[i] += vx[i];

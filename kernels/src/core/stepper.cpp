@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bpm/local_damping.hpp"
 #include "bpm/neighbours.hpp"
 #include "band_layout.hpp"
 #include "contact_group.hpp"
@@ -248,9 +249,9 @@ std::array<double, 3> Stepper::advance_boundary_balls(std::size_t begin, std::si
     p.fy[q] = fy;
     if (steered_) steer_boundary_ball(k, fx, fy, mz);  // mixes p.vx[q], p.vy[q], p.omega[q]
     if (alpha > 0.0) {
-      fx -= alpha * std::abs(fx) * std::copysign(1.0, p.vx[q]);
-      fy -= alpha * std::abs(fy) * std::copysign(1.0, p.vy[q]);
-      mz -= alpha * std::abs(mz) * std::copysign(1.0, p.omega[q]);
+      fx = locally_damped(fx, p.vx[q], alpha);
+      fy = locally_damped(fy, p.vy[q], alpha);
+      mz = locally_damped(mz, p.omega[q], alpha);
     }
     double vx = advance_damped(p.vx[q], fx, p.inv_mass[q], b.damp_x, dt);
     double vy = advance_damped(p.vy[q], fy, p.inv_mass[q], b.damp_y, dt);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "bpm/local_damping.hpp"
 #include "bpm/state.hpp"
 #include "bpm/stepper.hpp"
 
@@ -52,10 +53,10 @@ inline SteerSums advance_band(Particles& p, std::uint32_t b, std::uint32_t e, Ac
       w = steer.keep * w + steer.push * m_out[q] / (r * r);
     }
     fx_out[q] = fx; fy_out[q] = fy; m_out[q] = mz;
-    if constexpr (kDamped) {  // PFC local damping: opposes the motion, scales with |F|
-      fx -= alpha * std::abs(fx) * std::copysign(1.0, ux);
-      fy -= alpha * std::abs(fy) * std::copysign(1.0, uy);
-      mz -= alpha * std::abs(mz) * std::copysign(1.0, w);
+    if constexpr (kDamped) {  // PFC local damping (bpm/local_damping.hpp)
+      fx = locally_damped(fx, ux, alpha);
+      fy = locally_damped(fy, uy, alpha);
+      mz = locally_damped(mz, w, alpha);
     }
     // a held ball takes zero steps here: dt_q = 0
     const double dt_q = held[q] ? 0.0 : dt;
