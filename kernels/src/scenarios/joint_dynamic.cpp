@@ -9,6 +9,7 @@
 #include "bpm/boundary.hpp"
 #include "bpm/progress.hpp"
 #include "bpm/wave.hpp"
+#include "bpm/wave_record.hpp"
 
 namespace bpm {
 
@@ -186,9 +187,6 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
       row.push_back(i);
       ids.push_back(q.id[i]);
       y_sum += q.y[i] - box.ymin;
-      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(c);
-      t.names.push_back(base + "_vy");
-      t.names.push_back(base + "_vx");
     }
     const double own = y_sum / static_cast<double>(row.size());
     sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids},
@@ -197,10 +195,10 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
     balls.push_back(row);
   }
   const bool shear = p.polarization == Polarization::S;
-  t.names.push_back(shear ? "input_vx" : "input_vy");
+  const long n_steps = static_cast<long>(std::ceil(p.duration / p.dt));
+  const WaveRecord record{balls, p.record_every};
+  record.start(t, p.dt, n_steps, shear);
   const Ricker input{p.frequency, p.amplitude, p.shift_periods / p.frequency};
-  t.dt = p.dt * p.record_every;
-  t.t0 = 0.5 * p.dt;
   t.meta = {{"sections", sections}, {"frequency_Hz", p.frequency},
             {"amplitude_m_s", p.amplitude}, {"shift_s", input.shift}, {"stress_Pa", p.stress},
             {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()},
@@ -210,9 +208,6 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
     t.meta["joint_height_m"] = joint_line_height(m);
   } catch (const std::exception&) {  // the intact reference has no joint groups
   }
-  const long n_steps = static_cast<long>(std::ceil(p.duration / p.dt));
-  t.data.assign(t.names.size(), std::vector<double>());
-  for (auto& ch : t.data) ch.reserve(n_steps / p.record_every + 1);
 
   // snapshot balls: within the band of the joint line (the reference: of
   // the same height)
@@ -230,15 +225,7 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   for (long k = 0; k < n_steps; ++k) {
     const double t_half = st.time() + 0.5 * p.dt - t_on;
     st.step();
-    if (k % p.record_every == 0) {
-      std::size_t c = 0;
-      for (const auto& row : balls)
-        for (auto i : row) {
-          t.data[c++].push_back(q.vy[i]);
-          t.data[c++].push_back(q.vx[i]);
-        }
-      t.data[c].push_back(input(t_half));
-    }
+    if (record.due(k)) record.take(t, q, input(t_half));
     while (next_snap < snapshot_times.size() && t_half >= snapshot_times[next_snap]) {
       json xs = json::array(), ys = json::array(), vx = json::array(), vy = json::array(),
            r = json::array();

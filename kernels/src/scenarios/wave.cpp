@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bpm/progress.hpp"
+#include "bpm/wave_record.hpp"
 
 namespace bpm {
 
@@ -150,47 +151,33 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   const Ricker input{w.frequency, w.amplitude, w.shift_periods / w.frequency};
 
   Traces t;
-  t.dt = w.dt * w.record_every;
-  t.t0 = 0.5 * w.dt;
   json sections = json::array();
   const Box box = bounding_box(m.particles);
   for (std::size_t k = 0; k < probes.heights.size(); ++k) {
     json ids = json::array();
     double y_sum = 0.0;  // where the probes actually are, for travel times
-    for (std::size_t q = 0; q < probes.balls[k].size(); ++q) {
-      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(q);
-      t.names.push_back(base + "_vy");
-      t.names.push_back(base + "_vx");
-      ids.push_back(m.particles.id[probes.balls[k][q]]);
-      y_sum += m.particles.y[probes.balls[k][q]] - box.ymin;
+    for (const auto i : probes.balls[k]) {
+      ids.push_back(m.particles.id[i]);
+      y_sum += m.particles.y[i] - box.ymin;
     }
     sections.push_back({{"height_m", probes.heights[k]}, {"ball_ids", ids},
                         {"probe_height_m", y_sum / static_cast<double>(probes.balls[k].size())}});
   }
   const bool shear = w.polarization == Polarization::S;
-  t.names.push_back(shear ? "input_vx" : "input_vy");
+  const WaveRecord record{probes.balls, w.record_every};
+  record.start(t, w.dt, n_steps, shear);
   t.meta = {{"sections", sections}, {"frequency_Hz", w.frequency},
             {"amplitude_m_s", w.amplitude}, {"shift_s", input.shift},
             {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()}};
   if (shear) t.meta["polarization"] = "S";  // P traces keep their bytes
-  const long n_samples = (n_steps + w.record_every - 1) / w.record_every;
-  t.data.assign(t.names.size(), std::vector<double>());
-  for (auto& ch : t.data) ch.reserve(n_samples);
 
   Progress progress("dynamic-inject", n_steps);
   StillnessCheck still(probes, w);
-  const auto& p = m.particles;
   for (long k = 0; k < n_steps; ++k) {
     const double t_half = stepper.time() + 0.5 * w.dt;
     stepper.step();
-    if (k % w.record_every == 0) {  // record
-      std::size_t c = 0;
-      for (const auto& row : probes.balls)
-        for (auto i : row) {
-          t.data[c++].push_back(p.vy[i]);
-          t.data[c++].push_back(p.vx[i]);
-        }
-      t.data[c].push_back(input(t_half));
+    if (record.due(k)) {
+      record.take(t, m.particles, input(t_half));
       still.check(m, probes, t_half);
     }
     if (show_progress) progress.update(k, stepper.time());

@@ -1,0 +1,31 @@
+#include "bpm/wave_record.hpp"
+
+#include <string>
+
+namespace bpm {
+
+void WaveRecord::start(Traces& t, double dt, long n_steps, bool shear) const {
+  for (std::size_t k = 0; k < balls.size(); ++k)
+    for (std::size_t c = 0; c < balls[k].size(); ++c) {
+      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(c);
+      t.names.push_back(base + "_vy");
+      t.names.push_back(base + "_vx");
+    }
+  t.names.push_back(shear ? "input_vx" : "input_vy");
+  t.dt = dt * every;
+  t.t0 = 0.5 * dt;
+  t.data.assign(t.names.size(), std::vector<double>());
+  for (auto& channel : t.data) channel.reserve(n_steps / every + 1);
+}
+
+void WaveRecord::take(Traces& t, const Particles& p, double input) const {
+  std::size_t c = 0;
+  for (const auto& row : balls)
+    for (const auto i : row) {
+      t.data[c++].push_back(p.vy[i]);
+      t.data[c++].push_back(p.vx[i]);
+    }
+  t.data[c].push_back(input);
+}
+
+}  // namespace bpm
