@@ -22,10 +22,7 @@
 namespace bpm {
 
 namespace detail {
-struct BandLayout;
-struct Accumulators {  // per-ball force sums: fx, fy (N) and moment (N*m)
-  double *fx, *fy, *m;
-};
+struct BandLayout;  // how the sweep orders and groups the contacts (src/sweep/band_layout.hpp)
 }  // namespace detail
 
 struct StepSettings {
@@ -111,9 +108,9 @@ class Stepper {
   // Per band, whether all its contacts use law 0, a linear law.
   std::vector<std::uint8_t> band_linear_;
   // Per ball, the forces summed so far this step (N, N, N*m); zero between
-  // steps. acc_ points into acc_storage_ (band_layout.hpp, contact_scatter.hpp).
+  // steps. acc_ (fx, fy, m) points into acc_storage_ (src/sweep/accumulators.hpp).
   std::vector<double> acc_storage_;
-  detail::Accumulators acc_{};
+  std::array<double*, 3> acc_{};
   // statistics of the last step, for static runs (sums per chunk)
   bool measure_ = false;
   mutable std::vector<std::uint8_t> held_;  // balls with a held x or y (built on first use)

@@ -35,6 +35,7 @@
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"
 #include "octet_group.hpp"
+#include "accumulators.hpp"
 #include "advance_band.hpp"
 
 #if defined(__SSE2__)
@@ -144,7 +145,7 @@ void Stepper::compute_forces_and_advance() {
                                      c.image.data(),   m_.periodic_x.width};
   const detail::BallArrays balls{{p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
                                   p.omega.data(), p.radius.data()}};
-  const detail::Accumulators acc = acc_;
+  const detail::Accumulators acc{acc_[0], acc_[1], acc_[2]};
   // the lane paths' law: law 0 when its flag allows them (stepper_setup.cpp)
   const auto* linear_law = std::get_if<detail::LaneLaw>(&m_.laws[0]);
   const double dt = s_.dt, alpha = s_.local_damping;

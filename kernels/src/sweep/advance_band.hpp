@@ -15,6 +15,7 @@
 #include "bpm/local_damping.hpp"
 #include "bpm/state.hpp"
 #include "bpm/stepper.hpp"
+#include "accumulators.hpp"
 
 namespace bpm::detail {
 

@@ -17,7 +17,7 @@
 #include <cstring>
 
 #include "bpm/lanes.hpp"
-#include "bpm/stepper.hpp"
+#include "accumulators.hpp"
 #include "contact_kernel.hpp"
 #include "contact_staging.hpp"
 
