@@ -141,12 +141,12 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     settings.reference_force = load_per_ball(m, stress - previous);
     previous = stress;
     if (jp.relax.predict_load) settings.predicted = predictor.predict(stress);
-    pt.relax = relax(stepper, settings, "compress " + std::to_string(stress / 1e6) + " MPa");
+    pt.relax = relax(stepper, settings, "compress " + number_text(stress / 1e6) + " MPa");
     if (!pt.relax.converged)
-      throw SimulationError("joint compression at " + std::to_string(stress / 1e6) +
+      throw SimulationError("joint compression at " + number_text(stress / 1e6) +
                             " MPa did not reach equilibrium in " +
                             std::to_string(pt.relax.steps) + " steps (force ratio " +
-                            std::to_string(pt.relax.ratio) + ")");
+                            number_text(pt.relax.ratio) + ")");
     pt.top_displacement = y0 - mean_y(m, top);
     pt.gauge_length = gauge_length(m);
     const json map = joint_contact_map(m);

@@ -39,7 +39,7 @@ RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio,
   return r;
 }
 
-std::string mpa(double stress) { return std::to_string(stress / 1e6) + " MPa"; }
+std::string mpa(double stress) { return number_text(stress / 1e6) + " MPa"; }
 
 // The probes are small and the block is in its linear range there, so the
 // unloading probe starts from the mirror image of the loading one's

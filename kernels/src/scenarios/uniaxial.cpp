@@ -76,7 +76,7 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
     Stepper s(m, static_step_settings(p.relax.damping), build_boundaries(m, {bot, tp}));
     RelaxSettings settings = p.relax;
     if (p.relax.predict_load) settings.predicted = predictor.predict(sigma);
-    const RelaxResult r = relax(s, settings, "uniaxial " + std::to_string(sigma / 1e6) + " MPa");
+    const RelaxResult r = relax(s, settings, "uniaxial " + number_text(sigma / 1e6) + " MPa");
     total_steps += r.steps;
     if (!r.converged) {
       if (!p.allow_unconverged)
