@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       if (mode != "joint")
         throw bpm::ParamError("parameter 'mode' = \"" + mode +
                               "\" is not joint (leave 'mode' out for the wave test)");
-      bpm::write_json_atomically(summary, bpm::run_joint_inject_job(j, files));
+      files.summary = summary;
+      bpm::run_joint_inject_job(j, files);
       return;
     }
     const auto w = bpm::WaveTestParams::from_json(j);

@@ -16,9 +16,10 @@ inline JointCompressParams joint_compression(double stress) {
   return c;
 }
 
-// A 200 kHz P pulse across a specimen 15 mm wide at 5 MPa, recorded `duration_s`.
-inline JointInjectParams small_joint_inject_params(double duration_s = 30e-6) {
-  const json j = {
+// A 200 kHz P pulse across a specimen 15 mm wide at 5 MPa, recorded `duration_s`
+// (as the parameters file of dynamic-inject's joint mode).
+inline json small_joint_inject_json(double duration_s = 30e-6) {
+  return {
       {"mode", "joint"}, {"stress_Pa", 5e6}, {"frequency_Hz", 200e3}, {"amplitude_m_s", 8.8e-3},
       {"shift_periods", 1.5}, {"dt_s", 5e-8}, {"duration_s", duration_s},
       {"input_height_m", 0.002}, {"reflected_offset_m", 0.008}, {"top_offset_m", 0.002},
@@ -27,7 +28,9 @@ inline JointInjectParams small_joint_inject_params(double duration_s = 30e-6) {
       {"transition", {{"mass_scale_start", 100.0}, {"stages", 5}, {"steps_per_stage", 300},
                       {"damping", 0.7}, {"decay_steps", 600}, {"quiet_steps", 300},
                       {"quiet_fraction", 0.01}, {"max_rounds", 4}}}};
-  return JointInjectParams::from_json(j);
+}
+inline JointInjectParams small_joint_inject_params(double duration_s = 30e-6) {
+  return JointInjectParams::from_json(small_joint_inject_json(duration_s));
 }
 
 }  // namespace bpm::test

@@ -20,6 +20,7 @@ namespace bpm {
 struct JointInjectFiles {
   std::string state, reference_state;                 // read (BPMSTATE)
   std::string traces, reference_traces, snapshots;   // written
+  std::string summary;                                // written last (JSON)
   bool from_settled = false;       // both input states are settled ones: no transition
   bool reference_settled = false;  // the reference state alone is a settled one
   std::string settled_joint, settled_reference;  // write the states as settled, if given
@@ -27,10 +28,11 @@ struct JointInjectFiles {
   std::string reference_from;  // that run's intact record, checked, instead of the intact run
 };
 
-// Runs the joint and its reference and writes the traces and snapshots;
-// returns the summary (transitions, wall times, ns per particle-step). Bad
-// combinations of files are refused (InputError) before any run, and a
-// settled state written before a later refusal or stop is removed again.
+// Runs the joint and its reference and writes the traces, the snapshots and
+// the summary (transitions, wall times, ns per particle-step), which it also
+// returns. Bad combinations of files are refused (InputError) before any run;
+// once the run has written a file, a later refusal, stop or failed write
+// removes every file of the run again and rethrows.
 json run_joint_inject_job(const json& params, const JointInjectFiles& files);
 
 }  // namespace bpm

@@ -93,28 +93,30 @@ json run_joint_inject_job(const json& params, const JointInjectFiles& f) {
   const double t_joint = p.shift_periods / p.frequency + (hj - p.input_height) / c;
   const std::vector<double> snap_times = {t_joint - 0.5 / p.frequency, t_joint,
                                           t_joint + 0.5 / p.frequency};
-  auto joint_run = run_joint_inject(jointed, p, probes, {}, snap_times, true,
-                                    {f.from_settled, f.settled_joint});
-  // the joint run wrote its settled state: a refusal or a stop from here on takes it back
-  auto ref_run = [&] {
-    try {
-      return reference_run(intact, p, probes, joint_run, hj, f);
-    } catch (...) {
-      std::error_code ec;
-      for (const auto* path : {&f.settled_joint, &f.settled_reference})
-        if (!path->empty()) std::filesystem::remove(*path, ec);
-      throw;
-    }
-  }();
-  ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
-
-  save_traces(f.traces, joint_run.traces);
-  save_traces(f.reference_traces, ref_run.traces);
-  write_json_atomically(f.snapshots, {{"joint_height_m", hj}, {"stress_Pa", p.stress},
-                                      {"frequency_Hz", p.frequency},
-                                      {"amplitude_m_s", p.amplitude},
-                                      {"snapshots", joint_run.snapshots}});
-  return joint_summary(p, jointed, intact, hj, joint_run, ref_run);
+  // From the joint run's settled state on, the run writes its files one by
+  // one: a stop, a refusal of the shared record or a failed write takes back
+  // every file of the run, so that none is left from a run that did not finish.
+  try {
+    auto joint_run = run_joint_inject(jointed, p, probes, {}, snap_times, true,
+                                      {f.from_settled, f.settled_joint});
+    auto ref_run = reference_run(intact, p, probes, joint_run, hj, f);
+    ref_run.traces.meta["joint_height_m"] = hj;  // the joint run's, for the record
+    save_traces(f.traces, joint_run.traces);
+    save_traces(f.reference_traces, ref_run.traces);
+    write_json_atomically(f.snapshots, {{"joint_height_m", hj}, {"stress_Pa", p.stress},
+                                        {"frequency_Hz", p.frequency},
+                                        {"amplitude_m_s", p.amplitude},
+                                        {"snapshots", joint_run.snapshots}});
+    const json summary = joint_summary(p, jointed, intact, hj, joint_run, ref_run);
+    if (!f.summary.empty()) write_json_atomically(f.summary, summary);
+    return summary;
+  } catch (...) {
+    std::error_code ec;
+    for (const auto* path : {&f.settled_joint, &f.settled_reference, &f.traces,
+                             &f.reference_traces, &f.snapshots, &f.summary})
+      if (!path->empty()) std::filesystem::remove(*path, ec);
+    throw;
+  }
 }
 
 }  // namespace bpm
