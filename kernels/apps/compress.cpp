@@ -43,7 +43,7 @@ const Mode& find_mode(const std::string& name) {
 int main(int argc, char** argv) {
   bpm::CommandLine app{"Static compression test of a specimen (modes: uniaxial, joint).", "compress"};
   std::string params, state, out_dir, intact_from;
-  app.add_option("--params", params, "parameters (JSON), with 'mode'")->required();
+  app.add_params_option(params, "parameters (JSON), with 'mode'");
   app.add_option("--state", state, "specimen state file (BPMSTATE)")->required();
   app.add_option("--out-dir", out_dir, "directory for result.json and state.bin")->required();
   app.add_option("--intact-from", intact_from,

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                "dynamic-inject"};
   std::string params, summary;
   bpm::JointInjectFiles files;  // the wave test reads --state and writes --traces too
-  app.add_option("--params", params, "wave-test parameters (JSON)")->required();
+  app.add_params_option(params, "wave-test parameters (JSON)");
   app.add_option("--state", files.state, "input state file (BPMSTATE)")->required();
   app.add_option("--traces", files.traces, "trace file to write (BPMTRACE)")->required();
   app.add_option("--summary", summary, "run summary to write (JSON)")->required();

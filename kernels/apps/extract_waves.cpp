@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
                "(mode \"reflection\"), from wave traces.",
                "extract-waves"};
   std::string params, traces, reference, out;
-  app.add_option("--params", params, "analysis parameters (JSON, with \"mode\")")->required();
+  app.add_params_option(params, "analysis parameters (JSON, with \"mode\")");
   app.add_option("--traces", traces, "trace file (BPMTRACE)")->required();
   app.add_option("--reference", reference,
                  "joint mode: traces of the same model and load without the joint; reflection "

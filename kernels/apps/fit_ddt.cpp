@@ -22,8 +22,7 @@ bpm::JointWaves read_waves(const std::string& path) {
 int main(int argc, char** argv) {
   bpm::CommandLine app{"Fit the DDT joint stiffness to transmitted and reflected spectra.", "fit-ddt"};
   std::string params, waves, out;
-  app.add_option("--params", params, "fit parameters (JSON: rho_kg_m3, c_p_m_s or c_s_m_s, band_fraction)")
-      ->required();
+  app.add_params_option(params, "fit parameters (JSON: rho_kg_m3, c_p_m_s or c_s_m_s, band_fraction)");
   app.add_option("--waves", waves, "extract-waves result of mode \"joint\" (JSON)")->required();
   app.add_option("--out", out, "result to write (JSON)")->required();
   return bpm::app_main(app, argc, argv, [&] {

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   bpm::CommandLine app{"Build a particle packing (rectangular or hexagonal lattice, or the BPM).",
                "packing"};
   std::string params, out, report;
-  app.add_option("--params", params, "parameters (JSON)")->required();
+  app.add_params_option(params, "parameters (JSON)");
   app.add_option("--out", out, "state file to write (BPMSTATE)")->required();
   app.add_option("--report", report, "packing report to write (JSON)")->required();
   return bpm::app_main(app, argc, argv, [&] {

@@ -25,10 +25,12 @@ class CommandLine {
   CommandLine& operator=(const CommandLine&) = delete;
 
   Option* add_option(const std::string& name, std::string& target, const std::string& help);
+  // The required "--params" option: the parameters file, whose path a
+  // ParamError's line starts with (app_main.hpp).
+  void add_params_option(std::string& target, const std::string& help);
   void add_flag(const std::string& name, bool& target, const std::string& help);
   const std::string& name() const { return name_; }
-  // The path given to the option named "--params", empty if none: the file
-  // a ParamError's message is about (app_main.hpp).
+  // The path given to add_params_option's option, empty if none.
   const std::string& params_file() const;
 
   // Parses argv into the targets. Returns -1 to go on, or the exit code to
@@ -40,7 +42,7 @@ class CommandLine {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string name_;
-  const std::string* params_file_ = nullptr;  // the "--params" target
+  const std::string* params_file_ = nullptr;  // add_params_option's target
 };
 
 }  // namespace bpm

@@ -27,8 +27,12 @@ CommandLine::Option* CommandLine::add_option(const std::string& name, std::strin
                                              const std::string& help) {
   Option& o = impl_->options.emplace_back();
   o.option_ = impl_->app.add_option(name, target, help);
-  if (name == "--params") params_file_ = &target;
   return &o;
+}
+
+void CommandLine::add_params_option(std::string& target, const std::string& help) {
+  add_option("--params", target, help)->required();
+  params_file_ = &target;
 }
 
 const std::string& CommandLine::params_file() const {
