@@ -159,6 +159,13 @@ roughness:
   upper_offsets_m: [0.0, 0.002]
   seeds: [1, 2, 3]
   n_increments: 12
+  # Every joint's wave-stress states balanced to 1 kPa in every section (the plane wave a
+  # released 1 kPa sends has the transition's quiet velocity, 9e-5 m/s), so that one short
+  # damped round settles them: 250 steps a mass stage and 1,000 of decay instead of the joint
+  # chain's 500 and 4,000 (docs/roughness_study.md#balanced-states-short-transitions)
+  required_balance_Pa: 1000.0
+  transition_steps_per_stage: 250
+  transition_decay_steps: 1000
   # and at 8, 30 and 60 kHz at 25 and 120 MPa (joint.frequency_series)
   frequency_series: true
 

@@ -1,6 +1,6 @@
 """The joints of the roughness study (pipeline/rules/roughness.smk, docs/roughness_study.md):
 their labels and the parameters each joint's stages are given."""
-from study_params import joint_compress_params
+from study_params import joint_compress_params, joint_inject_static
 
 FLAT = "flat"  # the paper's straight cut: the study's baseline, and its one intact run
 
@@ -32,10 +32,12 @@ def profile_of(config, label):
 
 def compress_params(config, label):
     """compress mode joint parameters of one joint: the joint chain's cut and schedule, with
-    the study's profile, offset and number of increments, and without the shear probe: the
-    study reports no K_s (docs/joint_shear.md#the-static-shear-probe)."""
+    the study's profile, offset and number of increments, the column balance at the wave
+    stresses (docs/roughness_study.md#balanced-states-short-transitions), and without the
+    shear probe: the study reports no K_s (docs/joint_shear.md#the-static-shear-probe)."""
     p = joint_compress_params(config)
     p["compression"]["n_increments"] = config["roughness"]["n_increments"]
+    p["compression"]["required_balance_Pa"] = config["roughness"]["required_balance_Pa"]
     p["compression"]["shear_probe"] = False
     cut = {k: v for k, v in p["joint"].items() if k not in ("profile", "upper_offset_m")}
     if label == FLAT:
@@ -43,6 +45,17 @@ def compress_params(config, label):
     else:
         cut["profile"], cut["upper_offset_m"] = profile_of(config, label)
     p["joint"] = cut
+    return p
+
+
+def inject_static(config, label, frequency_Hz=None):
+    """The config's share of a study wave run's parameters: the joint chain's, with the
+    study's shorter transition rounds, which its balanced states allow
+    (docs/roughness_study.md#balanced-states-short-transitions)."""
+    p = joint_inject_static(config, label, frequency_Hz)
+    r = config["roughness"]
+    p["transition"] |= {"steps_per_stage": r["transition_steps_per_stage"],
+                        "decay_steps": r["transition_decay_steps"]}
     return p
 
 

@@ -142,7 +142,7 @@ rule roughness_inject_flat:
     log:
         f"{ROUGH_DIR}/inject/flat/{{jstress}}/log",
     params:
-        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        static=lambda w: roughness_params.inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
     threads: ROUGH_THREADS
     resources:
@@ -170,7 +170,7 @@ rule roughness_inject:
     log:
         f"{ROUGH_DIR}/inject/{{rough}}/{{jstress}}/log",
     params:
-        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        static=lambda w: roughness_params.inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
     threads: ROUGH_THREADS
     resources:

@@ -26,7 +26,7 @@ rule roughness_inject_keep:
     log:
         f"{ROUGH_DIR}/inject/{{rough}}/{{jstress}}/log",
     params:
-        static=lambda w: study_params.joint_inject_static(config, w.jstress),
+        static=lambda w: roughness_params.inject_static(config, w.jstress),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
     threads: ROUGH_THREADS
     resources:
@@ -63,8 +63,8 @@ rule roughness_series_inject:
     log:
         f"{ROUGH_SERIES_DIR}/inject/{{rjoint}}/{{jstress}}/{{sfreq}}/log",
     params:
-        static=lambda w: study_params.joint_inject_static(config, w.jstress,
-                                                          series_frequency(w.sfreq)),
+        static=lambda w: roughness_params.inject_static(config, w.jstress,
+                                                             series_frequency(w.sfreq)),
         fallback_speeds=[JOINT["c_p_m_s"], JOINT["c_s_m_s"]],
     threads: ROUGH_THREADS
     resources:

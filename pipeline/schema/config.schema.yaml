@@ -682,6 +682,15 @@ properties:
             minimum: 1.0e-09
             maximum: 0.1
             default: 0.0001
+          required_balance_Pa:
+            description: 'Optional, none when absent: at the required (wave) stresses every section
+              of the column must carry the applied load to within this stress, the residual the
+              mean force ratio cannot see (kernels/include/bpm/column_balance.hpp,
+              docs/static_solver.md#the-column-balance). The roughness study sets it.'
+            unit: Pa
+            type: number
+            exclusiveMinimum: 0
+            maximum: 10000000000.0
           max_steps_per_increment:
             description: Relaxation steps allowed per increment.
             unit: '1'
@@ -1075,6 +1084,29 @@ properties:
         minimum: 3
         maximum: 10000
         default: 12
+      required_balance_Pa:
+        description: 'The column balance of every joint''s wave-stress states (joint.compression''s
+          key of that name): 1 kPa released as a plane wave moves the balls at 1e3 / (rho c_p),
+          about 9e-5 m/s, the quiet limit of the transition (docs/roughness_study.md#balanced-states-short-transitions).'
+        unit: Pa
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10000000000.0
+        default: 1000.0
+      transition_steps_per_stage:
+        description: joint.transition.steps_per_stage for the study's wave runs, which start from balanced states.
+        unit: '1'
+        type: integer
+        minimum: 1
+        maximum: 10000000
+        default: 250
+      transition_decay_steps:
+        description: joint.transition.decay_steps for the study's wave runs.
+        unit: '1'
+        type: integer
+        minimum: 0
+        maximum: 10000000
+        default: 1000
       frequency_series:
         description: 'Also run every joint at the frequencies of joint.frequency_series, at its stresses,
           from the states the main frequency''s runs settled (pipeline/rules/roughness_series.smk).'

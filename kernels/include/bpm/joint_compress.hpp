@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bpm/boundary.hpp"
+#include "bpm/column_balance.hpp"
 #include "bpm/model.hpp"
 #include "bpm/relax.hpp"
 
@@ -38,6 +39,11 @@ struct JointCompressParams {
   // 120 MPa: from R = 1e-4 the transition takes 30,000 steps, from 1e-5
   // 20,000, and relaxing from 1e-4 to 1e-5 costs 5,600 static steps.
   double required_ratio = 1e-4;
+  // Pa, 0 for none (key required_balance_Pa): at the required stresses the
+  // held bottom must also carry the applied load to within this stress over
+  // the width, the residual the mean force ratio cannot see
+  // (column_balance.hpp); the corrections' steps count in the increment's.
+  double required_balance = 0.0;
   // the gauge: bands of balls whose centres lie within gauge_band of
   // joint_y +- gauge_half_length (m)
   double gauge_half_length = 0.01, gauge_band = 1e-3;
@@ -64,6 +70,7 @@ struct CompressionPoint {
   std::size_t joint_contacts = 0; // joint-law contacts in compression
   std::size_t second_branch = 0;  // of which past d_radius * r_min (Fig. 8)
   RelaxResult relax;
+  BalanceResult balance;          // corrections 0 unless balanced (required_balance)
 };
 
 // The incremental probe of one relaxed state: the gauge length at

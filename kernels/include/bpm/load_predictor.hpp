@@ -21,6 +21,10 @@ struct Displacement {
   std::vector<double> x, y, theta;  // m, m, rad, per ball
 };
 
+// The positions of `m` minus those in `from`; with an empty `from`, the
+// positions themselves (a state to measure a later displacement from).
+Displacement displacement_since(const Model& m, const Displacement& from);
+
 class LoadPredictor {
  public:
   // The model is in equilibrium with `load` (any unit, the same throughout).

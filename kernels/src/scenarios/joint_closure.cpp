@@ -183,7 +183,7 @@ json closure_report(const std::vector<CompressionPoint>& joint,
   }
   const auto fitted = local_fit_tangent(stress, gauge);
   json points = json::array(), metrics = json::array();
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n; ++k) {
     points.push_back({{"stress_Pa", stress[k]},
                       {"closure_m", closure[k]},
                       {"closure_gauge_m", gauge[k]},
@@ -192,6 +192,11 @@ json closure_report(const std::vector<CompressionPoint>& joint,
                       {"joint_contacts", joint[k].joint_contacts},
                       {"second_branch_contacts", joint[k].second_branch},
                       {"relax_steps", joint[k].relax.steps}});
+    if (p.required_balance > 0.0 && p.is_required(stress[k]))  // others keep their bytes
+      points.back().update({{"balance_corrections", joint[k].balance.corrections},
+                            {"balance_steps", joint[k].balance.steps},
+                            {"balance_worst_Pa", joint[k].balance.worst}});
+  }
   auto at = [&](double s) {  // the schedule point nearest to s
     std::size_t best = 0;
     for (std::size_t k = 0; k < n; ++k)

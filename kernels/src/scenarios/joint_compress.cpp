@@ -19,7 +19,8 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
                           "equilibrium_ratio", "required_equilibrium_ratio",
                           "max_steps_per_increment", "static_solver", "load_predictor", "damping",
                           "gauge_half_length_m", "gauge_band_half_width_m", "probe_stress_Pa",
-                          "probe_equilibrium_ratio", "probe_depth_m", "shear_probe"},
+                          "probe_equilibrium_ratio", "probe_depth_m", "shear_probe",
+                          "required_balance_Pa"},
                       "joint compression");
   JointCompressParams p;
   const double lo = require_positive(j, "stress_min_Pa", 1e10);
@@ -39,6 +40,8 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   p.required_ratio = j.contains("required_equilibrium_ratio")
                          ? require_number(j, "required_equilibrium_ratio", 1e-9, p.relax.ratio)
                          : p.relax.ratio;
+  if (j.contains("required_balance_Pa"))
+    p.required_balance = require_positive(j, "required_balance_Pa", hi);
   p.relax.max_steps = require_integer(j, "max_steps_per_increment", 100, 100000000);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   p.relax.solver = static_solver_from_json(j, p.relax.solver);
@@ -120,6 +123,24 @@ json joint_contact_map(const Model& m) {
   return {{"contact_balls", active}, {"second_branch_balls", hard}};
 }
 
+namespace {
+// The column balance of a required state (column_balance.hpp), along the
+// increment's displacement; fails like a relaxation that does not converge.
+void balance(Stepper& stepper, double stress, double increment, const RelaxSettings& settings,
+             const JointCompressParams& jp, const Displacement& path, CompressionPoint& pt) {
+  const std::string label = "balance " + number_text(stress / 1e6) + " MPa";
+  pt.balance = balance_column(stepper, compression_boundaries(stepper.model(), stress), path,
+                              increment, settings, jp.required_balance, 6, label);
+  pt.relax.steps += pt.balance.steps;
+  if (!pt.balance.converged)
+    throw SimulationError("joint compression at " + number_text(stress / 1e6) + " MPa: a section "
+                          "carries " + number_text(pt.balance.worst) + " Pa more or less than the "
+                          "load after " + std::to_string(pt.balance.corrections) +
+                          " corrections, not within required_balance_Pa = " +
+                          number_text(jp.required_balance));
+}
+}  // namespace
+
 std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParams& jp,
                                               const IncrementHook& hook) {
   const auto top = m.members("top");
@@ -128,6 +149,7 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
   double previous = 0.0;  // Pa, the stress the model is in equilibrium with
   // from the third increment on (the first two close the cut's gaps, far from linear)
   LoadPredictor predictor;
+  Displacement last = displacement_since(m, {});  // the last equilibrium's positions
   for (double stress : jp.stresses) {
     auto boundaries = build_boundaries(m, compression_boundaries(m, stress));
     Stepper stepper(m, static_step_settings(jp.relax.damping), std::move(boundaries));
@@ -138,7 +160,8 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     // the scale is the increment's own load: a small step after a tightly
     // relaxed state leaves a mean unbalanced force, averaged over every ball,
     // below a ratio of the whole stress before anything has moved
-    settings.reference_force = load_per_ball(m, stress - previous);
+    const double increment = stress - previous;
+    settings.reference_force = load_per_ball(m, increment);
     previous = stress;
     if (jp.relax.predict_load) settings.predicted = predictor.predict(stress);
     pt.relax = relax(stepper, settings, "compress " + number_text(stress / 1e6) + " MPa");
@@ -147,6 +170,8 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
                             " MPa did not reach equilibrium in " +
                             std::to_string(pt.relax.steps) + " steps (force ratio " +
                             number_text(pt.relax.ratio) + ")");
+    if (jp.is_required(stress) && jp.required_balance > 0.0)
+      balance(stepper, stress, increment, settings, jp, displacement_since(m, last), pt);
     pt.top_displacement = y0 - mean_y(m, top);
     pt.gauge_length = gauge_length(m);
     const json map = joint_contact_map(m);
@@ -156,6 +181,7 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     for (auto& v : {&m.particles.vx, &m.particles.vy, &m.particles.omega})
       std::fill(v->begin(), v->end(), 0.0);
     predictor.record(m, stress);
+    last = displacement_since(m, {});
     out.push_back(pt);
     if (hook) hook(m, pt, predictor);
   }

@@ -69,6 +69,7 @@ json intact_conditions(const Model& intact, double joint_y, const JointCompressP
           {"probe_equilibrium_ratio", p.probe_ratio},
           {"probe_depth_m", p.probe_depth}};
   if (!p.shear_probe) c["shear_probe"] = false;  // as in probe_json
+  if (p.required_balance > 0.0) c["required_balance_Pa"] = p.required_balance;  // likewise
   return c;
 }
 

@@ -28,4 +28,16 @@ const Displacement* LoadPredictor::predict(double load) {
   return &step_;
 }
 
+Displacement displacement_since(const Model& m, const Displacement& from) {
+  const auto& p = m.particles;
+  Displacement d{p.x, p.y, p.theta};
+  if (from.x.empty()) return d;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    d.x[i] -= from.x[i];
+    d.y[i] -= from.y[i];
+    d.theta[i] -= from.theta[i];
+  }
+  return d;
+}
+
 }  // namespace bpm
