@@ -147,7 +147,7 @@ joint:
   shear_waves: {enabled: true}
 
 # The roughness study (docs/roughness_study.md): `pipeline/reproduce.sh paper roughness`, not
-# in the main job; about 33 min on 2 cores after it (README). Self-affine joints of rms height 1 mm between 6
+# in the main job; about 28 min on 2 cores after it (README). Self-affine joints of rms height 1 mm between 6
 # and 90 mm wavelengths (the profile's JRC 12.4, 14.4 and 16.5 from H 0.9, 0.7 and 0.5),
 # matched and with the upper half shifted 2 mm, three seeds each, and the paper's flat cut;
 # each cut into the joint specimen above.
