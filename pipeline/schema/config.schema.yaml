@@ -691,6 +691,7 @@ properties:
             type: number
             exclusiveMinimum: 0
             maximum: 10000000000.0
+            no_default_reason: absent means no balance, and the joint chain's states keep their bytes
           max_steps_per_increment:
             description: Relaxation steps allowed per increment.
             unit: '1'
