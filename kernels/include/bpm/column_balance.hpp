@@ -43,6 +43,7 @@ struct BalanceResult {
   long steps = 0;          // static steps relaxing after them
   double worst = 0.0;      // Pa, max |e| after the last
   bool converged = false;  // worst <= the tolerance
+  bool relaxed = true;     // false: a relaxation after a correction did not converge
 };
 
 // The number of sections of the model: each about 16 mean ball diameters

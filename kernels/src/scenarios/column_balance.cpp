@@ -108,7 +108,8 @@ BalanceResult balance_column(Stepper& stepper, const std::vector<BoundaryConditi
     const RelaxResult relaxed = relax(stepper, settings, label);
     ++r.corrections;
     r.steps += relaxed.steps;
-    if (!relaxed.converged) return r;
+    r.relaxed = relaxed.converged;
+    if (!r.relaxed) return r;
   }
 }
 

@@ -237,4 +237,23 @@ json closure_report(const std::vector<CompressionPoint>& joint,
   return report;
 }
 
+json joint_contact_map(const Model& m) {
+  const auto& p = m.particles;
+  const auto& c = m.contacts;
+  json active = json::array(), hard = json::array();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto* law = std::get_if<JointBilinearLaw>(&m.laws[c.law[k]]);
+    if (!law) continue;
+    const auto i = c.i[k], j = c.j[k];
+    const double u = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+    if (u <= 0.0) continue;
+    const ContactGeometry g{u, std::min(p.radius[i], p.radius[j]), 0.0, 0.0};
+    for (auto b : {i, j}) {
+      const json ball = {p.x[b], p.y[b], p.radius[b]};
+      (law->second_branch(g) ? hard : active).push_back(ball);
+    }
+  }
+  return {{"contact_balls", active}, {"second_branch_balls", hard}};
+}
+
 }  // namespace bpm

@@ -104,39 +104,23 @@ std::vector<BoundaryCondition> compression_boundaries(const Model& m, double str
   return {bottom, top, left, right};
 }
 
-json joint_contact_map(const Model& m) {
-  const auto& p = m.particles;
-  const auto& c = m.contacts;
-  json active = json::array(), hard = json::array();
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const auto* law = std::get_if<JointBilinearLaw>(&m.laws[c.law[k]]);
-    if (!law) continue;
-    const auto i = c.i[k], j = c.j[k];
-    const double u = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-    if (u <= 0.0) continue;
-    const ContactGeometry g{u, std::min(p.radius[i], p.radius[j]), 0.0, 0.0};
-    for (auto b : {i, j}) {
-      const json ball = {p.x[b], p.y[b], p.radius[b]};
-      (law->second_branch(g) ? hard : active).push_back(ball);
-    }
-  }
-  return {{"contact_balls", active}, {"second_branch_balls", hard}};
-}
-
 namespace {
 // The column balance of a required state (column_balance.hpp), along the
 // increment's displacement; fails like a relaxation that does not converge.
 void balance(Stepper& stepper, double stress, double increment, const RelaxSettings& settings,
              const JointCompressParams& jp, const Displacement& path, CompressionPoint& pt) {
-  const std::string label = "balance " + number_text(stress / 1e6) + " MPa";
+  const std::string mpa = number_text(stress / 1e6) + " MPa";
   pt.balance = balance_column(stepper, compression_boundaries(stepper.model(), stress), path,
-                              increment, settings, jp.required_balance, 6, label);
+                              increment, settings, jp.required_balance, 6, "balance " + mpa);
   pt.relax.steps += pt.balance.steps;
+  const std::string corrections = std::to_string(pt.balance.corrections);
+  if (!pt.balance.relaxed)
+    throw SimulationError("joint compression at " + mpa + ": the relaxation after column "
+                          "correction " + corrections + " did not reach equilibrium");
   if (!pt.balance.converged)
-    throw SimulationError("joint compression at " + number_text(stress / 1e6) + " MPa: a section "
-                          "carries " + number_text(pt.balance.worst) + " Pa more or less than the "
-                          "load after " + std::to_string(pt.balance.corrections) +
-                          " corrections, not within required_balance_Pa = " +
+    throw SimulationError("joint compression at " + mpa + ": a section carries " +
+                          number_text(pt.balance.worst) + " Pa more or less than the load after " +
+                          corrections + " corrections, not within required_balance_Pa = " +
                           number_text(jp.required_balance));
 }
 }  // namespace
