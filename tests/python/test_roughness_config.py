@@ -84,3 +84,21 @@ def test_each_joint_gets_its_own_profile_and_the_shared_schedule():
     # one intact run serves every joint: the schedule must not depend on the joint
     assert rough["compression"] == flat["compression"]
     assert flat["compression"]["n_increments"] == config["roughness"]["n_increments"]
+
+
+def test_the_study_balances_its_states_and_shortens_only_its_own_transitions():
+    config = config_with({"required_balance_Pa": 500.0, "transition_steps_per_stage": 123,
+                          "transition_decay_steps": 456})
+    for label in roughness_params.joint_labels(config)[:2]:
+        assert roughness_params.compress_params(config, label)["compression"][
+            "required_balance_Pa"] == 500.0
+    joint_chain = study_params.joint_inject_static(config, "25")
+    for frequency in (None, 8000):
+        study = roughness_params.inject_static(config, "25", frequency)
+        expected = dict(joint_chain["transition"], steps_per_stage=123, decay_steps=456)
+        assert study["transition"] == expected
+        assert {k: v for k, v in study.items() if k not in ("transition", "frequency_Hz")} == \
+            {k: v for k, v in joint_chain.items() if k not in ("transition", "frequency_Hz")}
+    # the joint chain's own runs and compression keep their settings
+    assert config["joint"]["transition"]["decay_steps"] != 456
+    assert "required_balance_Pa" not in study_params.joint_compress_params(config)["compression"]

@@ -3,7 +3,8 @@
 // equal balls: the section errors of a column in equilibrium that is given
 // an extra load are that load, in every section; and the correction takes a
 // loosely relaxed column to its tight equilibrium, which the mean force
-// ratio alone leaves it short of.
+// ratio alone leaves it short of; and the compression applies it at its
+// required stresses only, or stops when it cannot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,4 +93,65 @@ TEST(ColumnBalance, ItTakesALooselyRelaxedColumnToItsEquilibrium) {
   // the column's shortening error is the section errors' integral: a hundredth
   // of the error leaves at most a tenth of the miss (the relaxations' own share)
   EXPECT_LT(miss_after, 0.1 * miss_before);
+}
+
+namespace {
+
+// A schedule of three stresses on the column, the last required, at the
+// compression's usual ratio; `balance` (Pa) 0 for none.
+bpm::JointCompressParams schedule(double balance) {
+  bpm::json j = {{"stress_min_Pa", 1e5}, {"stress_max_Pa", 3e5}, {"n_increments", 3},
+                 {"required_Pa", {3e5}}, {"equilibrium_ratio", 1e-4},
+                 {"max_steps_per_increment", 400000}, {"damping", 0.7},
+                 {"gauge_half_length_m", 0.01}, {"gauge_band_half_width_m", 1e-3},
+                 {"probe_stress_Pa", 2e4}, {"probe_equilibrium_ratio", 1e-6}};
+  if (balance > 0.0) j["required_balance_Pa"] = balance;
+  return bpm::JointCompressParams::from_json(j);
+}
+
+// Pa, max |e| of every state the compression ends an increment with
+std::vector<double> worst_after_each(const bpm::JointCompressParams& p,
+                                     std::vector<bpm::CompressionPoint>* points = nullptr) {
+  auto m = column();
+  std::vector<double> out;
+  const auto pts = bpm::compress_normal(m, p, [&](const bpm::Model& s, const bpm::CompressionPoint& pt,
+                                                  bpm::LoadPredictor&) {
+    const auto c = bpm::compression_boundaries(s, pt.stress);
+    out.push_back(worst(bpm::section_errors(s, c, bpm::balance_sections(s))));
+  });
+  if (points) *points = pts;
+  return out;
+}
+
+}  // namespace
+
+TEST(ColumnBalance, TheCompressionBalancesItsRequiredStatesOnly) {
+  const auto plain = worst_after_each(schedule(0.0));
+  ASSERT_EQ(plain.size(), 3u);
+  // the required state (3e5 Pa, after a 1e5 Pa step) has an error to correct
+  ASSERT_GT(plain.back(), 1e-3 * 1e5);
+  const double tolerance = 0.1 * plain.back();
+  std::vector<bpm::CompressionPoint> pts;
+  const auto balanced = worst_after_each(schedule(tolerance), &pts);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_LE(balanced.back(), tolerance);
+  EXPECT_GE(pts.back().balance.corrections, 1);
+  EXPECT_GT(pts.back().balance.steps, 0);
+  // the balance's steps count in the increment's
+  EXPECT_GE(pts.back().relax.steps, pts.back().balance.steps + 200);
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {  // not required: as without the key
+    EXPECT_EQ(pts[k].balance.corrections, 0) << k;
+    EXPECT_EQ(balanced[k], plain[k]) << k;
+  }
+}
+
+TEST(ColumnBalance, ACompressionThatCannotBalanceStops) {
+  // far below what a ratio of 1e-4 leaves in a section
+  try {
+    worst_after_each(schedule(1e-9));
+    FAIL() << "no error";
+  } catch (const bpm::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("not within required_balance_Pa = 1e-09"), std::string::npos)
+        << e.what();
+  }
 }
