@@ -124,4 +124,14 @@ class Stepper {
   std::vector<double> steer_last_;   // fx, fy, m per boundary ball: its resultant of the step before
 };
 
+// The forces at a model's present positions under `conditions`: a copy of it
+// after one step of vanishing dt, which keeps that step's shear increments
+// and motion out of them. Its fx, fy and moment are each ball's contact
+// forces and loads (on a held ball, what the hold cancels).
+struct ForcesNow {
+  Model model;
+  BoundarySet boundaries;
+};
+ForcesNow forces_now(const Model& m, const std::vector<BoundaryCondition>& conditions);
+
 }  // namespace bpm

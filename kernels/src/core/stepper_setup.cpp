@@ -151,4 +151,16 @@ double Stepper::mean_force_ratio() const {
   return contact == 0.0 ? 0.0 : unbalanced / contact;
 }
 
+ForcesNow forces_now(const Model& m, const std::vector<BoundaryCondition>& conditions) {
+  ForcesNow out{m, {}};
+  StepSettings s{.dt = 1e-30};
+  s.refuse_unstable_dt = false;
+  {  // the stepper is done with the copy before it is handed out
+    Stepper stepper(out.model, s, build_boundaries(out.model, conditions));
+    stepper.step();
+    out.boundaries = stepper.boundaries();
+  }
+  return out;
+}
+
 }  // namespace bpm

@@ -63,16 +63,10 @@ Displacement correction(const Model& m, const BoundarySet& b, const std::vector<
 
 std::vector<double> section_errors(const Model& m, const std::vector<BoundaryCondition>& conditions,
                                    int sections) {
-  Model copy = m;
-  // one step evaluates the forces at the present positions; a vanishing dt
-  // keeps that step's shear increments and motion out of them
-  StepSettings s{.dt = 1e-30};
-  s.refuse_unstable_dt = false;
-  Stepper stepper(copy, s, build_boundaries(copy, conditions));
-  stepper.step();
-  const auto& p = copy.particles;
+  const ForcesNow now = forces_now(m, conditions);
+  const auto& p = now.model.particles;
   std::vector<char> held(p.size(), 0);
-  for (const BoundaryBall& b : stepper.boundaries().balls) held[b.index] = b.fixed & kDofY;
+  for (const BoundaryBall& b : now.boundaries.balls) held[b.index] = b.fixed & kDofY;
   const Box box = bounding_box(p);
   std::vector<double> force(sections, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -5,18 +5,12 @@
 namespace bpm {
 
 std::vector<double> held_reactions_x(const Model& m, const std::vector<BoundaryCondition>& held) {
-  Model copy = m;
-  // one step evaluates the forces at the present positions; a vanishing dt
-  // keeps the shear increments of that step out of them
-  StepSettings s{.dt = 1e-30};
-  s.refuse_unstable_dt = false;
-  Stepper stepper(copy, s, build_boundaries(copy, held));
-  stepper.step();
-  // a boundary ball's fx after the step is its contact forces plus its
-  // loads: the hold cancels it, and a load of minus it does the same
+  const ForcesNow now = forces_now(m, held);
+  // a boundary ball's fx is its contact forces plus its loads: the hold
+  // cancels it, and a load of minus it does the same
   std::vector<double> reaction(m.particles.size(), 0.0);
-  for (const auto& b : stepper.boundaries().balls)
-    if (b.fixed & kDofX) reaction[b.index] = -copy.particles.fx[b.index];
+  for (const auto& b : now.boundaries.balls)
+    if (b.fixed & kDofX) reaction[b.index] = -now.model.particles.fx[b.index];
   return reaction;
 }
 
