@@ -23,6 +23,19 @@ struct PairImage {
 };
 std::vector<PairImage> find_pairs(const Particles& p, double skin, const PeriodicX& per);
 
+// The same search, keeping its work arrays between calls, for a caller that
+// searches often: the genesis vessel rebuilds its list every few steps while
+// the disks compact. `pairs` is overwritten.
+class PairSearch {
+ public:
+  void find(const Particles& p, double skin, const PeriodicX& per, std::vector<PairImage>& pairs);
+
+ private:
+  std::vector<double> x_, y_, r_;  // m, in cell order
+  std::vector<PairImage> found_, near_;
+  std::vector<std::size_t> place_;
+};
+
 // x-periodic models: moves every centre into [x0, x0 + W) and gives every
 // contact its nearest image again (docs/periodic_boundaries.md#wrapping).
 // Does nothing to other models.

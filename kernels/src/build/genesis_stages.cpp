@@ -9,6 +9,7 @@
 #include "bpm/genesis.hpp"
 #include "bpm/progress.hpp"
 #include "bpm/stepper.hpp"
+#include "box_cells.hpp"
 #include "genesis_vessel.hpp"
 
 namespace bpm::detail {
@@ -119,7 +120,14 @@ namespace {
 // the vessel: the largest radius it could have without overlap.
 double clearance(const Vessel& v, const std::vector<std::uint32_t>& nb, double px, double py) {
   double c = std::min({px, v.width - px, py, v.height - py});
-  for (auto j : nb) c = std::min(c, std::hypot(v.x[j] - px, v.y[j] - py) - v.r[j]);
+  for (auto j : nb) {
+    const double dx = v.x[j] - px, dy = v.y[j] - py;
+    // |(dx, dy)| >= max(|dx|, |dy|): a ball that bound puts beyond c cannot
+    // lower the minimum, so its hypot is skipped and c is the same bits; the
+    // margin, 1e-9 r, is far above hypot's rounding (1e-16 of the distance)
+    if (std::max(std::abs(dx), std::abs(dy)) - v.r[j] > c + 1e-9 * v.r[j]) continue;
+    c = std::min(c, std::hypot(dx, dy) - v.r[j]);
+  }
   return c;
 }
 
@@ -232,13 +240,12 @@ double reduce_floaters(Vessel& v, int min_contacts, double r_lo, double r_cap, d
   auto list = floaters();
   log.floaters_before = list.size();
   (void)tol; (void)alpha; (void)max_cycles;
+  std::vector<std::uint32_t> nb;  // balls within 4 radii, ascending
   for (int round = 0; round < 5 && !list.empty() && min_contacts > 0; ++round) {
     std::size_t grown = 0;
+    BoxCells cells(v, 4.0 * r_cap);
     for (auto i : list) {
-      std::vector<std::uint32_t> nb;  // balls within 4 radii
-      for (std::uint32_t j = 0; j < v.size(); ++j)
-        if (j != i && std::abs(v.x[j] - v.x[i]) < 4.0 * r_cap && std::abs(v.y[j] - v.y[i]) < 4.0 * r_cap)
-          nb.push_back(j);
+      cells.near(v, i, nb);
       const auto [px, py] = cage_centre(v, i, nb);
       // the k-th nearest surface: the search may stop on a ridge between
       // two nearest neighbours, a little short of the third
@@ -256,12 +263,14 @@ double reduce_floaters(Vessel& v, int min_contacts, double r_lo, double r_cap, d
       if (t[2] > 0.0) {
         v.x[i] = t[0]; v.y[i] = t[1]; v.r[i] = t[2] + u0;
         v.vx[i] = v.vy[i] = 0.0;
+        cells.moved(v, i);
         ++grown;
         continue;
       }
       if (r_new <= v.r[i]) continue;
       v.x[i] = px; v.y[i] = py; v.r[i] = r_new;
       v.vx[i] = v.vy[i] = 0.0;
+      cells.moved(v, i);
       ++grown;
     }
     log.floaters_grown += grown;

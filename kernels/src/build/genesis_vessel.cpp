@@ -12,18 +12,22 @@ namespace bpm::detail {
 void Vessel::rebuild() {
   double r_min = kInf;
   for (double ri : r) r_min = std::min(r_min, ri);
-  // A fifth of the smallest radius: rebuilt when motion plus growth eats half.
-  skin_ = 0.2 * r_min;
-  Particles p;  // find_pairs reads positions and radii only
-  p.x = x;
-  p.y = y;
-  p.radius = r;
-  const auto pairs = find_pairs(p, skin_);
+  // Half the smallest radius: rebuilt when motion plus growth eats half of
+  // it. Any list that holds every touching pair gives the same forces, in
+  // the same order (pairs are in (i, j) order and the others add nothing), so
+  // the skin trades list length against rebuilds only: while the disks
+  // compact, a fifth of r_min rebuilt every two or three steps.
+  skin_ = 0.5 * r_min;
+  search_balls_.x = x;  // the search reads positions and radii only
+  search_balls_.y = y;
+  search_balls_.radius = r;
+  search_.find(search_balls_, skin_, PeriodicX{}, pairs_);
+  const auto& pairs = pairs_;
   pi_.resize(pairs.size());
   pj_.resize(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    pi_[k] = pairs[k].first;
-    pj_[k] = pairs[k].second;
+    pi_[k] = pairs[k].i;
+    pj_[k] = pairs[k].j;
   }
   x_ref_ = x;
   y_ref_ = y;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bpm/neighbours.hpp"
 #include "bpm/progress.hpp"
 
 namespace bpm::detail {
@@ -57,6 +58,9 @@ struct Vessel {
  private:
   void maybe_rebuild();
   std::vector<std::uint32_t> pi_, pj_;
+  PairSearch search_;
+  Particles search_balls_;
+  std::vector<PairImage> pairs_;
   std::vector<double> x_ref_, y_ref_, r_ref_;
   double skin_ = 0.0;
   double affine_ = 0.0;  // m, bound on pair closing by stretch() since rebuild

@@ -1,6 +1,7 @@
 #include "bpm/neighbours.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -78,34 +79,74 @@ double max_radius(const Particles& p) {
 
 }  // namespace
 
+void PairSearch::find(const Particles& p, double skin, const PeriodicX& per,
+                      std::vector<PairImage>& pairs) {
+  pairs.clear();
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  const CellGrid grid(p, 2.0 * max_radius(p) + skin, per);
+  // Positions and radii copied in cell order: a cell's candidates, and the
+  // three cells of a row, are then contiguous in memory. Balls are visited
+  // cell by cell for the same reason (their indices may be in any order),
+  // and each ball's pairs are moved to its place in i order at the end.
+  auto& cx = x_, &cy = y_, &cr = r_;
+  cx.resize(n);
+  cy.resize(n);
+  cr.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = grid.members[k];
+    cx[k] = p.x[j];
+    cy[k] = p.y[j];
+    cr[k] = p.radius[j];
+  }
+  auto& found = found_, &near = near_;
+  found.clear();
+  near.resize(n);
+  auto& place = place_;  // pairs of ball i start at place[i]
+  place.assign(n + 1, 0);
+  for (int home_y = 0; home_y < grid.ny; ++home_y)
+    for (int home_x = 0; home_x < grid.nx; ++home_x) {
+      // the candidates of every ball of this cell: up to nine runs of cells
+      std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
+      int n_runs = 0;
+      int cols[3];
+      const int n_cols = grid.columns(home_x, cols);
+      for (int gy = std::max(0, home_y - 1); gy <= std::min(grid.ny - 1, home_y + 1); ++gy)
+        for (int c = 0; c < n_cols; ++c) {
+          const auto cell = static_cast<std::size_t>(gy) * grid.nx + cols[c];
+          runs[n_runs++] = {grid.cell_begin[cell], grid.cell_begin[cell + 1]};
+        }
+      const auto home = static_cast<std::size_t>(home_y) * grid.nx + home_x;
+      for (auto a = grid.cell_begin[home]; a < grid.cell_begin[home + 1]; ++a) {
+        const std::uint32_t i = grid.members[a];
+        std::size_t count = 0;
+        for (int r = 0; r < n_runs; ++r)
+          for (auto k = runs[r].first; k < runs[r].second; ++k) {
+            // written always and kept when it is a pair: the tests are
+            // unpredictable, so they select rather than branch
+            const std::uint32_t j = grid.members[k];
+            const double cut = cr[a] + cr[k] + skin;
+            double dx = cx[k] - cx[a];
+            const std::int8_t image = per.nearest_image(dx);
+            if (image) dx += image * per.width;
+            const double dy = cy[k] - cy[a];
+            near[count] = {i, j, image};
+            count += (j > i) & (dx * dx + dy * dy < cut * cut);
+          }
+        std::sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count),
+                  [](const PairImage& u, const PairImage& v) { return u.j < v.j; });
+        place[i + 1] = count;
+        found.insert(found.end(), near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count));
+      }
+    }
+  std::partial_sum(place.begin(), place.end(), place.begin());
+  pairs.resize(found.size());
+  for (const auto& f : found) pairs[place[f.i]++] = f;
+}
+
 std::vector<PairImage> find_pairs(const Particles& p, double skin, const PeriodicX& per) {
   std::vector<PairImage> pairs;
-  if (p.size() < 2) return pairs;
-  const CellGrid grid(p, 2.0 * max_radius(p) + skin, per);
-  std::vector<PairImage> near;
-  for (std::uint32_t i = 0; i < p.size(); ++i) {
-    near.clear();
-    const int cx = grid.clamp_x(p.x[i]), cy = grid.clamp_y(p.y[i]);
-    int cols[3];
-    const int n_cols = grid.columns(cx, cols);
-    for (int gy = std::max(0, cy - 1); gy <= std::min(grid.ny - 1, cy + 1); ++gy)
-      for (int c = 0; c < n_cols; ++c) {
-        const auto cell = static_cast<std::size_t>(gy) * grid.nx + cols[c];
-        for (auto k = grid.cell_begin[cell]; k < grid.cell_begin[cell + 1]; ++k) {
-          const std::uint32_t j = grid.members[k];
-          if (j <= i) continue;
-          const double cut = p.radius[i] + p.radius[j] + skin;
-          double dx = p.x[j] - p.x[i];
-          const std::int8_t image = per.nearest_image(dx);
-          if (image) dx += image * per.width;
-          const double dy = p.y[j] - p.y[i];
-          if (dx * dx + dy * dy < cut * cut) near.push_back({i, j, image});
-        }
-      }
-    std::sort(near.begin(), near.end(),
-              [](const PairImage& a, const PairImage& b) { return a.j < b.j; });
-    pairs.insert(pairs.end(), near.begin(), near.end());
-  }
+  PairSearch().find(p, skin, per, pairs);
   return pairs;
 }
 
