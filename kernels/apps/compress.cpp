@@ -8,6 +8,7 @@
 #include "app_main.hpp"
 #include "bpm/io.hpp"
 #include "bpm/joint_compress.hpp"
+#include "bpm/staged_directory.hpp"
 #include "bpm/uniaxial.hpp"
 
 namespace {
@@ -54,12 +55,15 @@ int main(int argc, char** argv) {
     const Mode& mode = find_mode(bpm::require_string(j, "mode"));
     auto model = bpm::load_state(state);
     // the modes read their parameters in run(), after the directory exists:
-    // a refusal removes it again if it made it and it stayed empty
+    // a refusal removes it again if it made it and it stayed empty; what the
+    // run writes is staged, so a run that fails part way leaves none of it
     const bool made = std::filesystem::create_directories(out_dir);
     try {
-      const auto result = mode.run(model, j, out_dir, intact_from);
-      bpm::save_state(out_dir + "/state.bin", model);
-      bpm::write_json_atomically(out_dir + "/result.json", result);
+      bpm::StagedDirectory staged(out_dir);
+      const auto result = mode.run(model, j, staged.path(), intact_from);
+      bpm::save_state(staged.path() + "/state.bin", model);
+      bpm::write_json_atomically(staged.path() + "/result.json", result);
+      staged.publish();
     } catch (...) {
       std::error_code ec;  // remove() leaves a directory that is not empty
       if (made) std::filesystem::remove(out_dir, ec);

@@ -73,9 +73,29 @@ Case unconverged_uniaxial() {
            "set allow_unconverged"}};
 }
 
+// A joint compression whose first probe cannot reach its ratio in the steps
+// allowed. By then the run has written the jointed state and the intact
+// state at 5 MPa; they were staged, so the failed run leaves neither.
+Case unconverged_joint_probe() {
+  const json compression = {
+      {"stress_min_Pa", 1e6}, {"stress_max_Pa", 5e6}, {"n_increments", 2},
+      {"required_Pa", {5e6}}, {"equilibrium_ratio", 1e-4}, {"max_steps_per_increment", 20000},
+      {"damping", 0.7}, {"gauge_half_length_m", 5e-3}, {"gauge_band_half_width_m", 1e-3},
+      {"probe_stress_Pa", 2e5}, {"probe_equilibrium_ratio", 1e-10}};
+  const json joint = {{"height_fraction", 0.5}, {"band_half_width_m", 0.0}, {"wall_gap_m", 1.33e-3},
+                      {"deletion", "nearer"}, {"d_ki", 0.01}, {"d_kf", 1.0}, {"d_radius", 0.1},
+                      {"friction", 0.5}};
+  const json p = {{"mode", "joint"}, {"joint", joint}, {"compression", compression}};
+  return {"JointProbeDidNotConverge", "compress",
+          {{"c.json", text(p)}, {"in.state", Catalogue::state}},
+          "--params c.json --state in.state --out-dir out", 3,
+          {"incremental probe at 5.2 MPa did not reach the force ratio 1e-10 in 20000 steps (ratio "}};
+}
+
 std::vector<Case> cases() {
   return {
       unconverged_uniaxial(),
+      unconverged_joint_probe(),
       speed("ExtractNoArrival", [](double) { return 0.0; },
             {"'in.trace' section 0: no arrival: the peak vy is 0 m/s, allowed > 0"}),
       speed("ExtractOnlyDownwardMotion", [](double t) { return -std::abs(pulse(t)) - 1e-9; },

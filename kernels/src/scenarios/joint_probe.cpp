@@ -34,8 +34,8 @@ RelaxResult relax_to(Stepper& stepper, RelaxSettings settings, double ratio,
   const auto r = relax(stepper, settings, "probe " + what);
   if (!r.converged)
     throw SimulationError("incremental probe " + what + " did not reach the force ratio " +
-                          std::to_string(ratio) + " in " +
-                          std::to_string(r.steps) + " steps (" + std::to_string(r.ratio) + ")");
+                          number_text(ratio) + " in " + std::to_string(r.steps) +
+                          " steps (ratio " + number_text(r.ratio) + ")");
   return r;
 }
 
