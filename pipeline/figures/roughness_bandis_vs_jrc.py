@@ -2,7 +2,7 @@
 """Roughness study: the Bandis fit's K_ni and V_m against JRC, one point per joint.
 
 JRC is the profile's, by Tse & Cruden (1979) from its Z2 at one ball diameter
-(docs/roughness_study.md#measures). Each Hurst exponent has one colour, each upper offset one
+(docs/roughness_study.md#what-each-joint-gives). Each Hurst exponent has one colour, each upper offset one
 marker; the seeds of a (H, offset) pair are its spread, drawn as the bar from their least to
 their greatest value through their mean. The flat cut is the dashed line.
 """

@@ -1,6 +1,6 @@
 // The sides released for shear (shear_sides.hpp) and the static shear probe
 // (joint_probe.cpp), on the hexagonal lattice, whose response to simple shear
-// is known exactly (docs/joint_shear.md#checks).
+// is known exactly (docs/joint_shear.md#the-sides).
 //
 // Equilibrium: a relaxed state under compression_boundaries, with its sides
 // held in x, keeps every side ball's x force at zero when the sides are held
