@@ -65,7 +65,7 @@ def test_every_cited_page_and_section_exists():
 
 def test_a_broken_citation_is_seen(monkeypatch):
     """The check is not blind: a citation of a missing section is reported."""
-    bogus = "docs/genesis.md#no-such-section"
+    bogus = "docs/genesis.md" + "#no-such-section"  # split, or this file would cite it
     monkeypatch.setattr(sys.modules[__name__], "tracked_text_files",
                         lambda: iter([("x.cpp", f"// see {bogus}")]))
     assert broken_citations() == ["x.cpp: docs/genesis.md has no section #no-such-section"]

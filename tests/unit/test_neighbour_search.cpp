@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bpm/neighbours.hpp"
+#include "bpm/stepper.hpp"  // SimulationError
 #include "box_cells.hpp"  // internal: the floater reduction's box search
 
 namespace {
@@ -77,6 +78,22 @@ TEST(NeighbourSearch, ReusedSearchEqualsAFreshOne) {
     search.find(p, 3e-4, bpm::PeriodicX{}, pairs);
     expect_same_pairs(pairs, every_pair(p, 3e-4, bpm::PeriodicX{}));
   }
+}
+
+// A ball thrown far out (an unstable run) would need a grid of more cells
+// than memory holds: the search stops and says so, where it crawled before
+// (every ball in one cell once the cell count overflowed an int).
+TEST(NeighbourSearch, ABallFarOutStopsTheSearch) {
+  auto p = random_disks(500, 0.02, 0.02, 13);
+  p.x[17] = 4e6;  // m
+  try {
+    bpm::find_pairs(p, 1e-4, bpm::PeriodicX{});
+    FAIL() << "no error";
+  } catch (const bpm::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("a ball has left the model"), std::string::npos) << e.what();
+  }
+  p.x[17] = 0.5;  // far, but a grid that size is fine
+  expect_same_pairs(bpm::find_pairs(p, 1e-4, bpm::PeriodicX{}), every_pair(p, 1e-4, bpm::PeriodicX{}));
 }
 
 // The box search gives what a scan of every ball gives, also after balls

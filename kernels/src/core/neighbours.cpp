@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <numeric>
+
+#include "bpm/stepper.hpp"  // SimulationError
 
 namespace bpm {
 
@@ -23,8 +26,18 @@ struct CellGrid {
     const Box b = bounding_box(p);
     x0 = b.xmin;
     y0 = b.ymin;
-    nx = std::max(1, static_cast<int>(std::ceil(b.width() / size)));
-    ny = std::max(1, static_cast<int>(std::ceil(b.height() / size)));
+    const double columns_needed = std::ceil(b.width() / size), rows_needed = std::ceil(b.height() / size);
+    // A ball thrown far out by an unstable run would make a grid of more
+    // cells than memory holds (or than an int counts): stop and say so.
+    const double cell_limit = 16.0 * static_cast<double>(p.size()) + 4194304.0;
+    if (!(columns_needed * rows_needed <= cell_limit))
+      throw SimulationError("the balls span " + number_text(b.width()) + " m x " +
+                            number_text(b.height()) + " m, " + number_text(columns_needed) +
+                            " x " + number_text(rows_needed) + " neighbour cells of " +
+                            number_text(size) + " m for " + std::to_string(p.size()) +
+                            " balls: a ball has left the model (the run is unstable)");
+    nx = std::max(1, static_cast<int>(columns_needed));
+    ny = std::max(1, static_cast<int>(rows_needed));
     if (per.on()) {
       // three distinct columns around every cell, or pairs would be found twice
       nx = static_cast<int>(std::floor(per.width / size));
@@ -55,6 +68,21 @@ struct CellGrid {
   }
   std::uint32_t cell_of(double x, double y) const {
     return static_cast<std::uint32_t>(clamp_y(y) * nx + clamp_x(x));
+  }
+  // The members of the cells around `home` (and of home), as up to nine
+  // runs [begin, end) of `members`; returns how many.
+  int neighbour_runs(std::size_t home, std::pair<std::uint32_t, std::uint32_t>* runs) const {
+    const int hx = static_cast<int>(home % static_cast<std::size_t>(nx));
+    const int hy = static_cast<int>(home / static_cast<std::size_t>(nx));
+    int cols[3];
+    const int n_cols = columns(hx, cols);
+    int n = 0;
+    for (int gy = std::max(0, hy - 1); gy <= std::min(ny - 1, hy + 1); ++gy)
+      for (int c = 0; c < n_cols; ++c) {
+        const auto cell = static_cast<std::size_t>(gy) * nx + cols[c];
+        runs[n++] = {cell_begin[cell], cell_begin[cell + 1]};
+      }
+    return n;
   }
   // The columns next to cx (and cx), in increasing order, as up to three
   // indices; across a period they wrap round.
@@ -104,41 +132,38 @@ void PairSearch::find(const Particles& p, double skin, const PeriodicX& per,
   near.resize(n);
   auto& place = place_;  // pairs of ball i start at place[i]
   place.assign(n + 1, 0);
-  for (int home_y = 0; home_y < grid.ny; ++home_y)
-    for (int home_x = 0; home_x < grid.nx; ++home_x) {
-      // the candidates of every ball of this cell: up to nine runs of cells
-      std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
-      int n_runs = 0;
-      int cols[3];
-      const int n_cols = grid.columns(home_x, cols);
-      for (int gy = std::max(0, home_y - 1); gy <= std::min(grid.ny - 1, home_y + 1); ++gy)
-        for (int c = 0; c < n_cols; ++c) {
-          const auto cell = static_cast<std::size_t>(gy) * grid.nx + cols[c];
-          runs[n_runs++] = {grid.cell_begin[cell], grid.cell_begin[cell + 1]};
-        }
-      const auto home = static_cast<std::size_t>(home_y) * grid.nx + home_x;
-      for (auto a = grid.cell_begin[home]; a < grid.cell_begin[home + 1]; ++a) {
-        const std::uint32_t i = grid.members[a];
-        std::size_t count = 0;
-        for (int r = 0; r < n_runs; ++r)
-          for (auto k = runs[r].first; k < runs[r].second; ++k) {
-            // written always and kept when it is a pair: the tests are
-            // unpredictable, so they select rather than branch
-            const std::uint32_t j = grid.members[k];
-            const double cut = cr[a] + cr[k] + skin;
-            double dx = cx[k] - cx[a];
-            const std::int8_t image = per.nearest_image(dx);
-            if (image) dx += image * per.width;
-            const double dy = cy[k] - cy[a];
-            near[count] = {i, j, image};
-            count += (j > i) & (dx * dx + dy * dy < cut * cut);
-          }
-        std::sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count),
-                  [](const PairImage& u, const PairImage& v) { return u.j < v.j; });
-        place[i + 1] = count;
-        found.insert(found.end(), near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count));
-      }
+  // the candidates of every ball of one cell: up to nine runs of cells,
+  // found again only when the next ball is in another cell (so that a grid
+  // with many empty cells, a ball far out, costs nothing per empty cell)
+  std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
+  int n_runs = 0;
+  std::size_t runs_of = SIZE_MAX;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t home = grid.cell_of(cx[a], cy[a]);
+    if (home != runs_of) {
+      runs_of = home;
+      n_runs = grid.neighbour_runs(home, runs.data());
     }
+    const std::uint32_t i = grid.members[a];
+    std::size_t count = 0;
+    for (int r = 0; r < n_runs; ++r)
+      for (auto k = runs[r].first; k < runs[r].second; ++k) {
+        // written always and kept when it is a pair: the tests are
+        // unpredictable, so they select rather than branch
+        const std::uint32_t j = grid.members[k];
+        const double cut = cr[a] + cr[k] + skin;
+        double dx = cx[k] - cx[a];
+        const std::int8_t image = per.nearest_image(dx);
+        if (image) dx += image * per.width;
+        const double dy = cy[k] - cy[a];
+        near[count] = {i, j, image};
+        count += (j > i) & (dx * dx + dy * dy < cut * cut);
+      }
+    std::sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count),
+              [](const PairImage& u, const PairImage& v) { return u.j < v.j; });
+    place[i + 1] = count;
+    found.insert(found.end(), near.begin(), near.begin() + static_cast<std::ptrdiff_t>(count));
+  }
   std::partial_sum(place.begin(), place.end(), place.begin());
   pairs.resize(found.size());
   for (const auto& f : found) pairs[place[f.i]++] = f;
