@@ -28,7 +28,9 @@ struct CellGrid {
     y0 = b.ymin;
     const double columns_needed = std::ceil(b.width() / size), rows_needed = std::ceil(b.height() / size);
     // A ball thrown far out by an unstable run would make a grid of more
-    // cells than memory holds (or than an int counts): stop and say so.
+    // cells than memory holds (or than an int counts): stop and say so. The
+    // limit, 16 cells a ball plus 4M (16 MB of cell starts), is far above any
+    // specimen's grid: a packed one has about one cell a ball.
     const double cell_limit = 16.0 * static_cast<double>(p.size()) + 4194304.0;
     if (!(columns_needed * rows_needed <= cell_limit))
       throw SimulationError("the balls span " + number_text(b.width()) + " m x " +

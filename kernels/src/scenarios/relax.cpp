@@ -90,14 +90,7 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
   scale_for_static(s.model(), dt);
   std::optional<Fire> steer;
   if (fire) steer.emplace(s, r.fire);
-  if (r.predicted) {
-    apply_prediction(s, *r.predicted);
-    // The predicted move closes gaps, and the new overlaps add stiffness the
-    // masses were not scaled for. Under local damping the mode that this
-    // leaves unstable grows until the next check; FIRE's restarts stop it,
-    // and its states are kept as they were measured (docs/static_solver.md#the-load-predictor).
-    if (!fire) scale_for_static(s.model(), dt);
-  }
+  if (r.predicted) apply_prediction(s, *r.predicted);
   Progress progress(label, r.max_steps);
   while (out.steps < r.max_steps) {
     s.step();
