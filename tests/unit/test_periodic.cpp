@@ -180,7 +180,8 @@ TEST(PeriodicLattice, WaveTracesDoNotDependOnTheThreadCount) {
   {
     Model m = build_lattice(lp);
     auto c = m.contacts;
-    const auto layout = detail::make_band_layout(c, static_cast<std::uint32_t>(m.particles.size()), true);
+    const auto layout = detail::make_band_layout(
+        c, static_cast<std::uint32_t>(m.particles.size()), detail::lane_laws(m.laws));
     ASSERT_GE(layout.chunk_begin.size(), 3u) << "one chunk: the comparison would be vacuous";
   }
   const Traces one = run(1), two = run(2);

@@ -1,15 +1,16 @@
 // The explicit time integrator: central differences as in PFC2D, for
-// translation and rotation, with optional local damping.
+// translation and rotation, with optional local damping or FIRE steering.
 //
-// One step, in order:
+// One step, in order (docs/step_loop.md#the-algorithm):
 //   1. neighbours  - refresh the persistent contact list when balls moved
-//                    more than half the skin since the last search;
+//                    more than a quarter of the skin since the last search;
 //   2. forces      - contact forces from the laws, summed per ball;
 //   3. boundaries  - loads, dashpots, prescribed and fixed velocities;
-//   4. integrate   - v(t+dt/2) = v(t-dt/2) + F dt / m,  x(t+dt) = x(t) + v dt.
-// Steps 2 to 4 are fused and swept in bands of particles, so the data of a
-// band stays in cache between them; this gives the same result as doing
-// them one after the other (see stepper.cpp).
+//   4. integrate   - v(t+dt/2) = v(t-dt/2) + F dt / m,  x(t+dt) = x(t) + v dt;
+//   5. health      - NaN and runaway checks, every check_every steps.
+// Steps 2 to 4 are one call of the sweep (src/sweep/sweep.hpp), which moves
+// band after band of particles while their data is in cache; this gives the
+// same result as doing them one after the other (docs/step_loop.md#the-sweep).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -22,7 +23,7 @@
 namespace bpm {
 
 namespace detail {
-struct BandLayout;  // how the sweep orders and groups the contacts (src/sweep/band_layout.hpp)
+class Sweep;  // the step's contact forces and advance (src/sweep/sweep.hpp)
 }  // namespace detail
 
 struct StepSettings {
@@ -39,6 +40,14 @@ struct StepSettings {
 // step before; rotations omega r mixed with M / r).
 struct Steering {
   double keep = 1.0, push = 0.0;  // 1, (m/s)/N
+};
+
+// How many contacts the last layout put on each path of the sweep
+// (docs/step_loop.md#the-paths): a count, for tests and benchmarks.
+struct SweepPaths {
+  std::size_t octet = 0;    // in octet groups, the i sides summed in registers
+  std::size_t grouped = 0;  // eight at a time, from windows or gathers
+  std::size_t single = 0;   // one by one through the law table, seams included
 };
 
 // Thrown when a run must stop: unstable dt, NaN, runaway energy.
@@ -83,16 +92,19 @@ class Stepper {
   const BoundarySet& boundaries() const { return b_; }
   // Re-derives the layout after the contact list was changed from outside.
   void contacts_changed();
+  SweepPaths sweep_paths() const;
 
  private:
   void update_neighbours();
   void compute_forces_and_advance();
   // returns the steering sums of those balls' free dofs (zeros unless steered)
   std::array<double, 3> advance_boundary_balls(std::size_t begin, std::size_t end);
+  static std::array<double, 3> advance_boundary_balls_of(void* self, std::size_t begin,
+                                                         std::size_t end);
   void steer_boundary_ball(std::size_t k, double fx, double fy, double mz);
   void add_steer_sums(const BoundaryBall& b, std::array<double, 3>& sums) const;
   void check_health();
-  void layout();  // chunks, seams and rings after a contact update
+  void layout();  // the sweep's order of the contacts, after a contact update
 
   Model& m_;
   StepSettings s_;
@@ -102,25 +114,14 @@ class Stepper {
   // neighbour bookkeeping
   std::vector<double> x_ref_, y_ref_;
   double skin_ = 0.0;
-  // How contacts are ordered, grouped and summed (src/sweep/band_layout.hpp).
-  std::unique_ptr<detail::BandLayout> layout_;
-  std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
-  // Per band, whether all its contacts use law 0, a linear law.
-  std::vector<std::uint8_t> band_linear_;
-  // Per ball, the forces summed so far this step (N, N, N*m); zero between
-  // steps. acc_ (fx, fy, m) points into acc_storage_ (src/sweep/accumulators.hpp).
-  std::vector<double> acc_storage_;
-  std::array<double*, 3> acc_{};
-  // statistics of the last step, for static runs (sums per chunk)
+  // The contact forces and the free balls' advance, in its own layout of
+  // the contacts and with its own buffers (src/sweep/sweep.hpp).
+  std::unique_ptr<detail::Sweep> sweep_;
+  // statistics of the last step, for static runs
   bool measure_ = false;
   mutable std::vector<std::uint8_t> held_;  // balls with a held x or y (built on first use)
-  // Per band (+ end), its first boundary ball in b_.balls (sorted by ball).
-  std::vector<std::size_t> band_boundary_begin_;
-  std::vector<double> chunk_contact_force_;
-  std::vector<std::uint32_t> chunk_contact_count_;
   bool steered_ = false;
   Steering steer_;
-  std::vector<double> chunk_steer_;  // power, v2, f2 per chunk of the last steered step
   std::vector<double> steer_last_;   // fx, fy, m per boundary ball: its resultant of the step before
 };
 

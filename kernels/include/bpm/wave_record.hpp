@@ -6,10 +6,14 @@
 // sample n is at t = (n record_every + 1/2) dt (bpm/io.hpp, Traces).
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "bpm/io.hpp"
 #include "bpm/state.hpp"
+#include "bpm/stepper.hpp"
+#include "bpm/wave.hpp"
 
 namespace bpm {
 
@@ -24,6 +28,16 @@ struct WaveRecord {
   bool due(long k) const { return k % every == 0; }
   // One sample: the probe balls' velocities and the input velocity (m/s).
   void take(Traces& t, const Particles& p, double input) const;
+
+  // The run both scenarios make once their boundaries are built and the
+  // record started: n_steps steps of `stepper`, each due step followed by a
+  // sample with the injected velocity input(t_half), where t_half = t - t_on
+  // + dt/2 is the step's half time since the injection started (s); then
+  // after_step(k, t_half) (the scenario's own checks and snapshots).
+  // Progress goes to stderr as `label` when show_progress.
+  void run(Stepper& stepper, Traces& t, const Ricker& input, long n_steps, double dt, double t_on,
+           const std::string& label, bool show_progress,
+           const std::function<void(long, double)>& after_step) const;
 };
 
 }  // namespace bpm

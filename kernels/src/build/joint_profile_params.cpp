@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bpm/joint_profile.hpp"
+#include "bpm/state.hpp"  // kTwoPi
 
 namespace bpm {
 

@@ -8,13 +8,13 @@
 
 #include "bpm/neighbours.hpp"
 #include "bpm/stepper.hpp"
-#include "band_layout.hpp"
-#include "contact_group.hpp"
+#include "sweep.hpp"
 
 namespace bpm {
 
 Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
-    : m_(model), s_(settings), b_(std::move(boundaries)) {
+    : m_(model), s_(settings), b_(std::move(boundaries)),
+      sweep_(std::make_unique<detail::Sweep>()) {
   auto& p = m_.particles;
   if (b_.is_boundary.size() != p.size()) b_.is_boundary.assign(p.size(), 0);
   // by ball, so that each band finds its boundary balls as one range
@@ -43,43 +43,16 @@ Stepper::Stepper(Stepper&&) noexcept = default;
 void Stepper::contacts_changed() { layout(); }
 
 void Stepper::layout() {
-  const auto& p = m_.particles;
-  auto& c = m_.contacts;
-  // Bands whose contacts all use law 0 take the eight-lane paths when that
-  // law's flag allows them (bpm/laws/contact.hpp).
-  const bool law0_linear = law_uses_lanes(m_.laws[0]);
-  layout_ = std::make_unique<detail::BandLayout>(
-      detail::make_band_layout(c, static_cast<std::uint32_t>(p.size()), law0_linear));
-  const auto& L = *layout_;
-  const std::size_t chunks = L.chunk_begin.size() - 1;
-  seam_force_.assign(4 * L.seams.size(), 0.0);
-  band_linear_.assign(L.band_begin.size() - 1, 0);
-  for (std::size_t b = 0; b + 1 < L.band_begin.size(); ++b) {
-    bool linear = law0_linear;
-    for (auto k = L.band_begin[b]; k < L.band_begin[b + 1] && linear; ++k) linear = c.law[k] == 0;
-    band_linear_[b] = linear;
-  }
-  // Accumulators: cache-line aligned, padded for the last window, cleared
-  // as each ball moves.
-  const std::size_t stride = (p.size() + detail::kWindow + 7) / 8 * 8;
-  acc_storage_.assign(3 * stride + 8, 0.0);
-  double* base = acc_storage_.data();
-  while (reinterpret_cast<std::uintptr_t>(base) % 64 != 0) ++base;
-  acc_ = {base, base + stride, base + 2 * stride};
-  band_boundary_begin_.assign(1, 0);
-  for (std::size_t ch = 0; ch < chunks; ++ch)
-    for (std::uint32_t b = L.chunk_begin[ch]; b < L.chunk_begin[ch + 1]; b += detail::kBand) {
-      const std::uint32_t e = std::min(L.chunk_begin[ch + 1], b + detail::kBand);
-      auto k = band_boundary_begin_.back();
-      while (k < b_.balls.size() && b_.balls[k].index < e) ++k;
-      band_boundary_begin_.push_back(k);
-    }
-  chunk_contact_force_.assign(chunks, 0.0);
-  chunk_contact_count_.assign(chunks, 0);
+  std::vector<std::uint32_t> boundary_index(b_.balls.size());  // ascending (constructor)
+  for (std::size_t k = 0; k < b_.balls.size(); ++k) boundary_index[k] = b_.balls[k].index;
+  sweep_->layout(m_.contacts, m_.laws, static_cast<std::uint32_t>(m_.particles.size()),
+                 boundary_index);
   held_.clear();
-  x_ref_ = p.x;
-  y_ref_ = p.y;
+  x_ref_ = m_.particles.x;
+  y_ref_ = m_.particles.y;
 }
+
+SweepPaths Stepper::sweep_paths() const { return sweep_->paths(); }
 
 void Stepper::update_neighbours() {
   constexpr int kEvery = 10;
@@ -131,20 +104,7 @@ double Stepper::mean_unbalanced_force() const {
   return free_balls ? unbalanced / free_balls : 0.0;
 }
 
-double Stepper::mean_contact_force() const {
-  double contact = 0.0;
-  std::size_t forces = 0;
-  for (std::size_t ch = 0; ch < chunk_contact_force_.size(); ++ch) {
-    contact += chunk_contact_force_[ch];
-    forces += chunk_contact_count_[ch];
-  }
-  for (std::size_t s = 0; s < layout_->seams.size(); ++s) {
-    contact += std::sqrt(seam_force_[4 * s] * seam_force_[4 * s] +
-                         seam_force_[4 * s + 1] * seam_force_[4 * s + 1]);
-    ++forces;
-  }
-  return forces ? contact / forces : 0.0;
-}
+double Stepper::mean_contact_force() const { return sweep_->mean_contact_force(); }
 
 double Stepper::mean_force_ratio() const {
   const double unbalanced = mean_unbalanced_force(), contact = mean_contact_force();

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "bpm/stepper.hpp"
+#include "sweep.hpp"
 
 namespace bpm {
 
@@ -22,17 +23,9 @@ void Stepper::steer(Steering mix) {
   steered_ = true;
 }
 
-namespace {
-double chunk_sum(const std::vector<double>& per_chunk, int which) {
-  double s = 0.0;
-  for (std::size_t ch = 0; 3 * ch < per_chunk.size(); ++ch) s += per_chunk[3 * ch + which];
-  return s;
-}
-}  // namespace
-
-double Stepper::steer_power() const { return chunk_sum(chunk_steer_, 0); }
-double Stepper::steer_speed_squared() const { return chunk_sum(chunk_steer_, 1); }
-double Stepper::steer_force_squared() const { return chunk_sum(chunk_steer_, 2); }
+double Stepper::steer_power() const { return sweep_->steer_sums()[0]; }
+double Stepper::steer_speed_squared() const { return sweep_->steer_sums()[1]; }
+double Stepper::steer_force_squared() const { return sweep_->steer_sums()[2]; }
 
 // The mix of advance_band.hpp for a boundary ball, with its resultant of
 // the step before (kept in steer_last_, as the sweep has overwritten p.fx),

@@ -221,12 +221,9 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
 
   *gate = st.time();  // injection starts now
   const double t_on = st.time();
-  Progress progress("dynamic-inject joint", n_steps);
-  for (long k = 0; k < n_steps; ++k) {
-    const double t_half = st.time() + 0.5 * p.dt - t_on;
-    st.step();
-    if (record.due(k)) record.take(t, q, input(t_half));
-    while (next_snap < snapshot_times.size() && t_half >= snapshot_times[next_snap]) {
+  // the band's balls at each snapshot time the step's half time has passed
+  auto take_snapshots = [&](long, double t_half) {
+    for (; next_snap < snapshot_times.size() && t_half >= snapshot_times[next_snap]; ++next_snap) {
       json xs = json::array(), ys = json::array(), vx = json::array(), vy = json::array(),
            r = json::array();
       for (auto i : band) {
@@ -238,11 +235,10 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
       }
       out.snapshots.push_back({{"t_s", t_half}, {"x_m", xs}, {"y_m", ys}, {"radius_m", r},
                                {"vx_m_s", vx}, {"vy_m_s", vy}});
-      ++next_snap;
     }
-    if (show_progress) progress.update(k, st.time());
-  }
-  if (show_progress) progress.finish(n_steps, st.time());
+  };
+  record.run(st, t, input, n_steps, p.dt, t_on, "dynamic-inject joint", show_progress,
+             take_snapshots);
   out.steps = n_steps;
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "bpm/progress.hpp"
 #include "bpm/wave_record.hpp"
 
 namespace bpm {
@@ -171,18 +170,11 @@ Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
             {"mean_radius_m", m.mean_radius()}, {"specimen_height_m", box.height()}};
   if (shear) t.meta["polarization"] = "S";  // P traces keep their bytes
 
-  Progress progress("dynamic-inject", n_steps);
   StillnessCheck still(probes, w);
-  for (long k = 0; k < n_steps; ++k) {
-    const double t_half = stepper.time() + 0.5 * w.dt;
-    stepper.step();
-    if (record.due(k)) {
-      record.take(t, m.particles, input(t_half));
-      still.check(m, probes, t_half);
-    }
-    if (show_progress) progress.update(k, stepper.time());
-  }
-  if (show_progress) progress.finish(n_steps, stepper.time());
+  record.run(stepper, t, input, n_steps, w.dt, 0.0, "dynamic-inject", show_progress,
+             [&](long k, double t_half) {
+               if (record.due(k)) still.check(m, probes, t_half);
+             });
   t.meta["pre_arrival_motion"] = still.largest / w.amplitude;
   return t;
 }

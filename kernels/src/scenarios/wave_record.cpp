@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "bpm/progress.hpp"
+
 namespace bpm {
 
 void WaveRecord::start(Traces& t, double dt, long n_steps, bool shear) const {
@@ -26,6 +28,21 @@ void WaveRecord::take(Traces& t, const Particles& p, double input) const {
       t.data[c++].push_back(p.vx[i]);
     }
   t.data[c].push_back(input);
+}
+
+void WaveRecord::run(Stepper& stepper, Traces& t, const Ricker& input, long n_steps, double dt,
+                     double t_on, const std::string& label, bool show_progress,
+                     const std::function<void(long, double)>& after_step) const {
+  Progress progress(label, n_steps);
+  const Particles& p = stepper.model().particles;
+  for (long k = 0; k < n_steps; ++k) {
+    const double t_half = stepper.time() + 0.5 * dt - t_on;
+    stepper.step();
+    if (due(k)) take(t, p, input(t_half));
+    after_step(k, t_half);
+    if (show_progress) progress.update(k, stepper.time());
+  }
+  if (show_progress) progress.finish(n_steps, stepper.time());
 }
 
 }  // namespace bpm

@@ -54,7 +54,13 @@ ScatterWindow scatter_window(const std::uint32_t* ball, std::uint8_t lanes) {
   return w;
 }
 
-BandLayout make_band_layout(Contacts& c, std::uint32_t n, bool octets_allowed) {
+std::vector<std::uint8_t> lane_laws(const std::vector<ContactLaw>& laws) {
+  std::vector<std::uint8_t> lanes(laws.size());
+  for (std::size_t l = 0; l < laws.size(); ++l) lanes[l] = law_uses_lanes(laws[l]);
+  return lanes;
+}
+
+BandLayout make_band_layout(Contacts& c, std::uint32_t n, const std::vector<std::uint8_t>& lane_law) {
   BandLayout L;
   const std::uint32_t chunks = std::clamp<std::uint32_t>(n / kChunkParticles, 1, 64);
   L.chunk_begin.resize(chunks + 1);
@@ -100,10 +106,18 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n, bool octets_allowed) {
   // 2. interior contacts by (band, slot, i), or (band, octet, slot, i) in
   // the bands that octet groups fit; each band's contacts are one run here
   L.band_octets.assign(bands, 0);
-  for (std::uint32_t k = 0; octets_allowed && k < interior;) {
+  L.band_lane_law.assign(bands, kNoLaneLaw);
+  for (std::uint32_t k = 0; k < interior;) {
     const auto b = band_of[c.i[k]];
     std::vector<std::size_t> band;
-    for (; k < interior && band_of[c.i[k]] == b; ++k) band.push_back(k);
+    bool one_law = true;
+    for (; k < interior && band_of[c.i[k]] == b; ++k) {
+      one_law = one_law && c.law[k] == c.law[band.empty() ? k : band.front()];
+      band.push_back(k);
+    }
+    const auto law = c.law[band.front()];
+    if (!one_law || law >= lane_law.size() || !lane_law[law]) continue;
+    L.band_lane_law[b] = static_cast<std::int32_t>(law);
     L.band_octets[b] = octet_band_fits(c, slot, std::move(band), n);
   }
   std::vector<std::size_t> order(interior);

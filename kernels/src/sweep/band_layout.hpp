@@ -11,6 +11,9 @@
 // A band whose balls nearly all have contacts in the same slots (a lattice)
 // is stored by octet of balls, then slot, then i instead, and computed in
 // octet groups (octet_group.hpp).
+// A band takes the eight-lane paths (window, gathered and octet groups) when
+// all its contacts use one law and that law's flag allows them (kLanePaths,
+// bpm/laws/contact.hpp), whichever its place in the model's law table.
 // Each block of contact forces is added to the balls' accumulators right
 // after it is computed (contact_scatter.hpp), in this contact order, which
 // depends on N and the contacts only, never on the thread count.
@@ -20,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bpm/laws.hpp"
 #include "bpm/state.hpp"
 #include "contact_staging.hpp"
 #include "octet_group.hpp"
@@ -48,12 +52,19 @@ struct BandLayout {
   std::vector<std::uint8_t> band_octets;          // per band: 1 if stored by octet
   std::vector<std::uint32_t> band_first_octet;    // per band (+ end), into octets
   std::vector<OctetGroup> octets;                 // the octet groups of those bands
+  // per band: the index into the model's laws that all its contacts use, when
+  // that law may take the lane paths; kNoLaneLaw otherwise
+  std::vector<std::int32_t> band_lane_law;
 };
+inline constexpr std::int32_t kNoLaneLaw = -1;
+
+// Per law of a model's table, 1 if its flag lets the lane paths run it.
+std::vector<std::uint8_t> lane_laws(const std::vector<ContactLaw>& laws);
 
 // Reorders the contacts as described above and returns the bookkeeping.
-// Octet bands are used only when octets_allowed (the model's law 0 is the
-// linear law) and all the band's contacts use law 0.
-BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles, bool octets_allowed);
+// lane_law[l] says whether law l may take the lane paths (lane_laws()).
+BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles,
+                            const std::vector<std::uint8_t>& lane_law);
 
 // Where the balls of one side of a group land in a window starting at a
 // multiple of 8 (contact_staging.hpp): ball[r] is the ball of the r-th lane

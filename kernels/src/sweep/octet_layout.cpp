@@ -43,7 +43,6 @@ bool octet_band_fits(const Contacts& c, const std::vector<std::uint32_t>& slot,
       j_hi = std::max(j_hi, c.j[band[r]]);
       // one contact per ball and slot (a slot rank is capped at 15)
       if (r > a && c.i[band[r]] == c.i[band[r - 1]]) fits = false;
-      if (c.law[band[r]] != 0) fits = false;
     }
     if (ball0 + kGroup > n || j_hi - j_lo >= kWindow || j_lo + kWindow > n) fits = false;
   });

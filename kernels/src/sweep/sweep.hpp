@@ -1,0 +1,72 @@
+// The sweep: one step's contact forces and the free balls' advance, fused
+// band by band (internal to the library; the algorithm is described in
+// docs/step_loop.md). The Stepper calls it once a step and keeps the rest
+// of the step: neighbours, time, boundaries and health checks.
+//
+// It owns the layout of the contacts (band_layout.hpp), the per-ball
+// accumulators and the per-chunk statistics, and chooses each band's path
+// (eight-lane groups, octet groups, or contact by contact through the law
+// table) by the flag of the law its contacts use.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "bpm/model.hpp"
+#include "bpm/stepper.hpp"
+#include "accumulators.hpp"
+#include "band_layout.hpp"
+
+namespace bpm::detail {
+
+// What one step asks of the sweep besides the model.
+struct SweepStep {
+  double dt = 0.0;             // s
+  double alpha = 0.0;          // PFC local damping, 0 for dynamic runs
+  bool measure = false;        // sum the contact forces (static runs)
+  bool steered = false;        // FIRE steering (advance_band.hpp)
+  Steering steer;
+  const std::uint8_t* is_boundary = nullptr;  // per ball: the stepper moves it
+};
+
+// Moves the boundary balls [begin, end) of the stepper's sorted list, whose
+// forces are complete once their band is computed; returns the steering sums
+// (power, |v|^2, |F|^2) of their free degrees of freedom.
+struct BoundaryStep {
+  std::array<double, 3> (*advance)(void* owner, std::size_t begin, std::size_t end);
+  void* owner;
+};
+
+class Sweep {
+ public:
+  // Orders c for the sweep (band_layout.hpp) and sizes the buffers.
+  // boundary_index: the boundary balls, ascending.
+  void layout(Contacts& c, const std::vector<ContactLaw>& laws, std::uint32_t n_balls,
+              const std::vector<std::uint32_t>& boundary_index);
+  // Every contact force of the step, each ball's resultant stored in p.fx,
+  // p.fy and p.moment, and every ball advanced by dt.
+  void forces_and_advance(Model& m, const SweepStep& s, BoundaryStep boundaries);
+
+  // Of the last step: mean |contact force| (N) when it measured, and the
+  // steering sums when it was steered.
+  double mean_contact_force() const;
+  std::array<double, 3> steer_sums() const;
+  SweepPaths paths() const { return paths_; }
+
+ private:
+  BandLayout L_;
+  std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
+  // Per ball, the forces summed so far this step (N, N, N*m); zero between
+  // steps. acc_ points into acc_storage_ (cache-line aligned, padded for the
+  // last scatter window).
+  std::vector<double> acc_storage_;
+  Accumulators acc_{};
+  // Per band (+ end), its first boundary ball in the stepper's sorted list.
+  std::vector<std::size_t> band_boundary_begin_;
+  std::vector<double> chunk_contact_force_;
+  std::vector<std::uint32_t> chunk_contact_count_;
+  std::vector<double> chunk_steer_;  // power, v2, f2 per chunk of the last steered step
+  SweepPaths paths_;
+};
+
+}  // namespace bpm::detail
