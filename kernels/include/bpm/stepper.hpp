@@ -114,8 +114,8 @@ class Stepper {
   // neighbour bookkeeping
   std::vector<double> x_ref_, y_ref_;
   double skin_ = 0.0;
-  // The contact forces and the free balls' advance, in its own layout of
-  // the contacts and with its own buffers (src/sweep/sweep.hpp).
+  // The contact forces and the free balls' advance, with its own buffers;
+  // its layout reorders the model's contact list (docs/step_loop.md#determinism).
   std::unique_ptr<detail::Sweep> sweep_;
   // statistics of the last step, for static runs
   bool measure_ = false;

@@ -3,8 +3,9 @@
 // docs/step_loop.md). The Stepper calls it once a step and keeps the rest
 // of the step: neighbours, time, boundaries and health checks.
 //
-// It owns the layout of the contacts (band_layout.hpp), the per-ball
-// accumulators and the per-chunk statistics, and chooses each band's path
+// It owns the layout of the contacts (band_layout.hpp; it is stored as the
+// order of the model's contact list), the per-ball accumulators and the
+// per-chunk statistics, and chooses each band's path
 // (eight-lane groups, octet groups, or contact by contact through the law
 // table) by the flag of the law its contacts use.
 #pragma once
