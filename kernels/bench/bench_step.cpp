@@ -39,10 +39,16 @@ static bpm::Stepper wave_test_stepper(bpm::Model& model) {
   return bpm::Stepper(model, {.dt = 5e-8}, std::move(b));
 }
 
-static void set_counters(benchmark::State& state, double n) {
+// ns per particle-step, and the shares of the contacts the sweep computes
+// in octet groups and in eight-lane groups (docs/step_loop.md#the-paths).
+static void set_counters(benchmark::State& state, const bpm::Stepper& stepper, double n) {
   state.counters["particles"] = n;
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       n * state.iterations() * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const bpm::SweepPaths paths = stepper.sweep_paths();
+  const double contacts = static_cast<double>(paths.octet + paths.grouped + paths.single);
+  state.counters["octet_share"] = contacts > 0 ? paths.octet / contacts : 0.0;
+  state.counters["grouped_share"] = contacts > 0 ? paths.grouped / contacts : 0.0;
 }
 
 static void step_wave_test(benchmark::State& state, bpm::Model model) {
@@ -50,7 +56,7 @@ static void step_wave_test(benchmark::State& state, bpm::Model model) {
   bpm::Stepper stepper = wave_test_stepper(model);
   stepper.run(200);  // warm up caches and the wave
   for (auto _ : state) stepper.step();
-  set_counters(state, static_cast<double>(model.particles.size()));
+  set_counters(state, stepper, static_cast<double>(model.particles.size()));
 }
 static void BM_StepHexLattice(benchmark::State& state) { step_wave_test(state, paper_hex_lattice()); }
 BENCHMARK(BM_StepHexLattice)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
@@ -98,7 +104,7 @@ static void BM_StepHexLatticeSize(benchmark::State& state) {
   ScaledRun& run = scaled_run(state.range(1));
   run.stepper->run(5);  // the pages and caches of this thread count
   for (auto _ : state) run.stepper->step();
-  set_counters(state, static_cast<double>(run.model.particles.size()));
+  set_counters(state, *run.stepper, static_cast<double>(run.model.particles.size()));
 }
 BENCHMARK(BM_StepHexLatticeSize)
     ->ArgsProduct({{1, 2}, {1, 4, 16, 32}})
