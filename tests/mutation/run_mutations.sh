@@ -34,8 +34,8 @@ cmake --build build -j1 > "$scratch/build-base.log"
 mutations=(
   "dashpot impedance 2 % off|kernels/src/core/boundary.cpp|const double zn = bc.bf_depth * a.rho * a.c_p * width;|const double zn = 1.02 * bc.bf_depth * a.rho * a.c_p * width;"
   "DDT impedance 2 % off|kernels/src/analysis/ddt_analysis.cpp|const double Z = p.rho * p.c_p;|const double Z = 1.02 * p.rho * p.c_p;"
-  "joint law: ks on the second branch|kernels/include/bpm/laws.hpp|const double ks = p.ks * (hard ? p.d_kf : p.d_ki);|const double ks = hard ? p.ks : p.ks * p.d_ki;"
-  "force sweep: a band's last per-contact contact dropped|kernels/src/core/stepper.cpp|const int count = static_cast<int>(std::min(kGroup, nk - g));|const int count = static_cast<int>(std::min(kGroup, nk - g)) - (g + kGroup >= nk);"
+  "joint law: ks on the second branch|kernels/include/bpm/laws/joint_bilinear.hpp|const double ks = p.ks * (hard ? p.d_kf : p.d_ki);|const double ks = hard ? p.ks : p.ks * p.d_ki;"
+  "force sweep: a band's last per-contact contact dropped|kernels/src/sweep/sweep.cpp|const int count = static_cast<int>(std::min(kGroup, nk - g));|const int count = static_cast<int>(std::min(kGroup, nk - g)) - (g + kGroup >= nk);"
   "Ricker amplitude doubled|kernels/src/scenarios/wave.cpp|return amplitude * (1.0 - 2.0 * a * a) * std::exp(-a * a);|return 2.0 * amplitude * (1.0 - 2.0 * a * a) * std::exp(-a * a);"
 )
 
