@@ -1,3 +1,5 @@
+// The sweep of one step (docs/step_loop.md#the-sweep).
+//
 // Why the fused band sweep gives the same result as separate force and
 // integration loops: contacts are stored band by band with i < j, so every
 // contact of ball q has i <= q. Sweeping balls in increasing order, once the contacts
