@@ -11,13 +11,13 @@
 # restrict the run). Takes a rebuild plus a ctest run per mutation (an hour or more on
 # 2 shared cores for the whole suite).
 #
-# Last run (the tree of commit 954fd48, full ctest, 116 tests), what caught each:
-#   dashpot impedance 2 % off: AbsorbingBoundary P wave, LinearInterface;
-#   DDT impedance 2 % off: LinearInterface (and FlatJoint since its 0.2 % band: K +1.96 %);
+# Last run (the tree of commit b602a5c, full ctest, 286 tests, 2026-12-24), what caught each:
+#   dashpot impedance 2 % off: AbsorbingBoundary and AbsorbingPeriodic P wave, LinearInterface;
+#   DDT impedance 2 % off: FlatJoint DDT fit, LinearInterface, LinearInterfaceShear;
 #   ks on the joint law's second branch: GoldenLaws, JointLawStep;
-#   a band's last per-contact contact dropped: 18 tests (StepForces x3, collision, energy,
-#     absorbing, flat joint, genesis, hexagonal elasticity, joint, joint law, ...);
-#   Ricker amplitude doubled: AbsorbingBoundary x3, JointDynamic, WaveSpeed x6.
+#   a band's last per-contact contact dropped: 24 tests (StepForces x3, collisions x4, energy,
+#     absorbing x4, flat joint x2, genesis, hexagonal elasticity, joint, parallel bond x2, ...);
+#   Ricker amplitude doubled: 14 tests (absorbing x5, JointDynamic x2, PeriodicWaves, WaveSpeed x6).
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 scratch=${1:-/tmp/bpmwave-mutations}
