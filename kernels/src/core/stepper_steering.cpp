@@ -23,9 +23,9 @@ void Stepper::steer(Steering mix) {
   steered_ = true;
 }
 
-double Stepper::steer_power() const { return sweep_->steer_sums()[0]; }
-double Stepper::steer_speed_squared() const { return sweep_->steer_sums()[1]; }
-double Stepper::steer_force_squared() const { return sweep_->steer_sums()[2]; }
+double Stepper::steer_power() const { return sweep_->steer_sum(0); }
+double Stepper::steer_speed_squared() const { return sweep_->steer_sum(1); }
+double Stepper::steer_force_squared() const { return sweep_->steer_sum(2); }
 
 // The mix of advance_band.hpp for a boundary ball, with its resultant of
 // the step before (kept in steer_last_, as the sweep has overwritten p.fx),

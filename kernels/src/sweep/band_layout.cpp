@@ -109,13 +109,13 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n, const std::vector<std:
   L.band_lane_law.assign(bands, kNoLaneLaw);
   for (std::uint32_t k = 0; k < interior;) {
     const auto b = band_of[c.i[k]];
+    const auto law = c.law[k];
     std::vector<std::size_t> band;
     bool one_law = true;
     for (; k < interior && band_of[c.i[k]] == b; ++k) {
-      one_law = one_law && c.law[k] == c.law[band.empty() ? k : band.front()];
+      one_law = one_law && c.law[k] == law;
       band.push_back(k);
     }
-    const auto law = c.law[band.front()];
     if (!one_law || law >= lane_law.size() || !lane_law[law]) continue;
     L.band_lane_law[b] = static_cast<std::int32_t>(law);
     L.band_octets[b] = octet_band_fits(c, slot, std::move(band), n);

@@ -260,11 +260,10 @@ double Sweep::mean_contact_force() const {
   return forces ? contact / forces : 0.0;
 }
 
-std::array<double, 3> Sweep::steer_sums() const {
-  std::array<double, 3> sums{0.0, 0.0, 0.0};
-  for (int which = 0; which < 3; ++which)
-    for (std::size_t ch = 0; 3 * ch < chunk_steer_.size(); ++ch) sums[which] += chunk_steer_[3 * ch + which];
-  return sums;
+double Sweep::steer_sum(int which) const {
+  double sum = 0.0;  // chunk by chunk, in order: the same for any thread count
+  for (std::size_t ch = 0; 3 * ch < chunk_steer_.size(); ++ch) sum += chunk_steer_[3 * ch + which];
+  return sum;
 }
 
 }  // namespace bpm::detail

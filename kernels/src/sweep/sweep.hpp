@@ -48,10 +48,10 @@ class Sweep {
   // p.fy and p.moment, and every ball advanced by dt.
   void forces_and_advance(Model& m, const SweepStep& s, BoundaryStep boundaries);
 
-  // Of the last step: mean |contact force| (N) when it measured, and the
-  // steering sums when it was steered.
+  // Of the last step: mean |contact force| (N) when it measured, and, when
+  // it was steered, steering sum `which` (0 power, 1 |v|^2, 2 |F|^2).
   double mean_contact_force() const;
-  std::array<double, 3> steer_sums() const;
+  double steer_sum(int which) const;
   SweepPaths paths() const { return paths_; }
 
  private:
