@@ -29,7 +29,7 @@ packings:
     rho_ball_kg_m3: 2977.0
   # The unorganised BPM (Table 1). Its absorbing top needs a measured c_p: a calibration
   # run at resolution.calibration_frequency_Hz absorbs with the guesses below, and its
-  # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/genesis.hpp.
+  # measured c_p then absorbs in every BPM study run. Genesis keys: kernels/include/bpm/build/genesis.hpp.
   bpm:
     kind: bpm
     # On: the paper's rock, by Potyondy & Cundall's genesis (docs/genesis.md): N from the

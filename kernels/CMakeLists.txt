@@ -6,7 +6,10 @@
 #   build      lattices, genesis, the joint cut and its profiles
 #   scenarios  wave tests, compression, uniaxial test, relaxation
 #   analysis   signals, wave extraction, the DDT fit
-# A layer's internal headers are found by name from every layer.
+# The public headers follow the same layers, include/bpm/<layer>/<name>.hpp
+# (the sweep has none: it is internal), and the contact laws are one header
+# each in include/bpm/laws/. A layer's internal headers (src/<layer>/*.hpp)
+# are found by name from every layer.
 set(BPM_LAYERS core sweep build scenarios analysis)
 set(bpm_sources "")
 set(BPM_PRIVATE_INCLUDE_DIRS "")

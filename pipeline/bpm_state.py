@@ -1,6 +1,6 @@
 """Reader of bpmwave's binary particle state (BPMSTATE, version 1).
 
-Follows kernels/src/core/io.cpp exactly (layout in kernels/include/bpm/io.hpp), little-endian:
+Follows kernels/src/core/io.cpp exactly (layout in kernels/include/bpm/core/io.hpp), little-endian:
   header, 48 bytes: magic[8] "BPMSTATE", u32 version, u32 header_bytes (48),
                     u64 particles, u64 contacts, u64 payload_bytes, u64 FNV-1a 64 of the payload
   payload: u64 length + JSON metadata {groups, laws, pair_rules, model}, then the arrays

@@ -4,7 +4,7 @@ A state stores each contact's shear force and bond flag (its history) but not it
 force: that is a function of the geometry, evaluated by the contact law at every step. The
 laws' parameters are in the state's own metadata (io.cpp writes law_to_json of every law), so
 the normal force follows from the stored positions and radii exactly as the C++ kernel
-(kernels/src/sweep/contact_kernel.hpp, kernels/include/bpm/laws.hpp) evaluates it at the start of
+(kernels/src/sweep/contact_kernel.hpp, kernels/include/bpm/laws/) evaluates it at the start of
 the next step. docs/vtk_export.md states what that is and is not.
 """
 import numpy as np

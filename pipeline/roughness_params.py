@@ -22,7 +22,7 @@ def joint_labels(config):
 
 
 def profile_of(config, label):
-    """The cut's profile object of a rough joint (kernels/include/bpm/joint_profile.hpp)."""
+    """The cut's profile object of a rough joint (kernels/include/bpm/build/joint_profile.hpp)."""
     r = config["roughness"]
     _, hurst, offset, seed = next(j for j in rough_joints(config) if j[0] == label)
     return {"kind": "self_affine", "hurst": hurst, "rms_height_m": r["rms_height_m"],

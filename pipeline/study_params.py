@@ -20,7 +20,7 @@ def frequency_from_label(config, label):
     raise KeyError(f"waves.frequencies_Hz has no frequency labelled {label!r}")
 
 
-# Keys of a kind "bpm" packing that go to `packing` as they are (kernels/include/bpm/genesis.hpp).
+# Keys of a kind "bpm" packing that go to `packing` as they are (kernels/include/bpm/build/genesis.hpp).
 BPM_GENESIS_KEYS = ("genesis", "radius_min_m", "radius_max_m", "isotropic_stress_Pa",
                     "bond_gap_m", "floater_contacts", "equilibrium_ratio", "seed")
 # Each genesis method sets N from its own porosity (docs/genesis.md): the initial one, which

@@ -7,9 +7,9 @@
 #include <string>
 #include <exception>
 
-#include "bpm/command_line.hpp"
-#include "bpm/params.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/command_line.hpp"
+#include "bpm/core/params.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

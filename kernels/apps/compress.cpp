@@ -6,10 +6,10 @@
 #include <functional>
 
 #include "app_main.hpp"
-#include "bpm/io.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/staged_directory.hpp"
-#include "bpm/uniaxial.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/core/staged_directory.hpp"
+#include "bpm/scenarios/uniaxial.hpp"
 
 namespace {
 

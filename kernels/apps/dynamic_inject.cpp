@@ -1,16 +1,16 @@
 // dynamic-inject: runs a Ricker wave test on a state and writes the traces.
 //
-// Without a "mode" key in the parameters: the wave test of bpm/wave.hpp on
+// Without a "mode" key in the parameters: the wave test of bpm/scenarios/wave.hpp on
 // --state. With "mode": "joint": waves across the compressed joint, beside
-// its intact reference (bpm/joint_inject_job.hpp, which says what each file
+// its intact reference (bpm/scenarios/joint_inject_job.hpp, which says what each file
 // is).
 #include <chrono>
 #include <cmath>
 
 #include "app_main.hpp"
-#include "bpm/io.hpp"
-#include "bpm/joint_inject_job.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/scenarios/joint_inject_job.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 int main(int argc, char** argv) {
   bpm::CommandLine app{"Inject a Ricker P or S wave at the bottom strip and record probe sections "

@@ -1,13 +1,13 @@
 // extract-waves: arrival times, peak amplitudes and wave speed from traces
 // (mode "speed"), or the input, reflected and transmitted waves across a
-// joint and their spectra (mode "joint", see bpm/joint_waves.hpp), or the
+// joint and their spectra (mode "joint", see bpm/analysis/joint_waves.hpp), or the
 // reflection of the absorbing top against a taller reference column (mode
-// "reflection", bpm/signal.hpp).
+// "reflection", bpm/analysis/signal.hpp).
 #include <algorithm>
 
 #include "app_main.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/signal.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/analysis/signal.hpp"
 
 namespace {
 

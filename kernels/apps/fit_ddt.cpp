@@ -1,9 +1,9 @@
 // fit-ddt: DDT dynamic stiffness of a joint from extract-waves' joint-mode
 // result (K_T from transmission, K_R from reflection, energy balance, group
-// delay); see bpm/ddt.hpp.
+// delay); see bpm/analysis/ddt.hpp.
 #include "app_main.hpp"
-#include "bpm/ddt.hpp"
-#include "bpm/joint_waves.hpp"
+#include "bpm/analysis/ddt.hpp"
+#include "bpm/analysis/joint_waves.hpp"
 
 namespace {
 

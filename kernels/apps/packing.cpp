@@ -7,11 +7,11 @@
 // Optional "wave_dt_s": the timestep the wave stages will use, refused if it
 // exceeds the packing's critical wave timestep (reported in every case).
 #include "app_main.hpp"
-#include "bpm/genesis.hpp"
-#include "bpm/io.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/lattice.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 #include <optional>
 

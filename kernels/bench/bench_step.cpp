@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "bpm/io.hpp"
-#include "bpm/lattice.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 static bpm::Model paper_hex_lattice(double height = 0.6, double width = 0.09) {
   const bpm::LatticeParams lp{"hexagonal", width, height, 0.665e-3, 2977.0,

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figure 9: joint closure under normal stress, its static stiffness and the joint contacts.
 
-From compress mode joint's result.json (kernels/include/bpm/joint_compress.hpp):
+From compress mode joint's result.json (kernels/include/bpm/scenarios/joint_compress.hpp):
 (a) stress against closure: over the gauge across the joint and over the whole specimen (both
     the jointed run's shortening less the intact run's, from the first stress), with the Bandis
     hyperbola compress fitted to the gauge closure;

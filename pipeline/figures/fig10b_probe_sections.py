@@ -8,7 +8,7 @@ stress unless --wave-label names one). Heights are above the specimen's bottom. 
 are where dynamic-inject puts them: input at input_height_m, reflected reflected_offset_m below
 the joint, transmitted top_offset_m below the top (kernels/src/scenarios/joint_dynamic.cpp), at the
 nominal heights. The dots are the points at mid-width of equal slices of the width; the probes
-are the balls nearest them (kernels/include/bpm/wave.hpp).
+are the balls nearest them (kernels/include/bpm/scenarios/wave.hpp).
 """
 import os
 

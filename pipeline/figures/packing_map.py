@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figure (paper Fig. 3): the BPM packing with its boundary strips coloured.
 
-Reads the packing's state file (BPMSTATE, layout in kernels/include/bpm/io.hpp):
+Reads the packing's state file (BPMSTATE, layout in kernels/include/bpm/core/io.hpp):
 positions, radii and group masks are not in the results database.
 """
 import argparse

@@ -475,7 +475,7 @@ properties:
         maximum: 10
         default: 0.8
       cut:
-        description: cut_joint parameters (kernels/include/bpm/joint.hpp, JointParams).
+        description: cut_joint parameters (kernels/include/bpm/build/joint.hpp, JointParams).
         type: object
         default:
           height_fraction: 0.5
@@ -685,7 +685,7 @@ properties:
           required_balance_Pa:
             description: 'Optional, none when absent: at the required (wave) stresses every section
               of the column must carry the applied load to within this stress, the residual the
-              mean force ratio cannot see (kernels/include/bpm/column_balance.hpp,
+              mean force ratio cannot see (kernels/include/bpm/scenarios/column_balance.hpp,
               docs/static_solver.md#the-column-balance). The roughness study sets it.'
             unit: Pa
             type: number
@@ -896,7 +896,7 @@ properties:
         default: 2560.0
         maximum: 100000.0
       transition:
-        description: Static -> dynamic transition (TransitionSettings, kernels/include/bpm/joint_dynamic.hpp).
+        description: Static -> dynamic transition (TransitionSettings, kernels/include/bpm/scenarios/joint_dynamic.hpp).
         type: object
         default:
           mass_scale_start: 100.0

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace fuzz {
 

@@ -13,7 +13,7 @@ flags=(-std=c++20 -O1 -g -march=native -Wno-psabi -fno-omit-frame-pointer
 objects=()
 for src in tests/fuzz/fuzz_readers.cpp kernels/src/core/{io,io_values,params,laws,state}.cpp; do
   obj="$out/$(basename "$src" .cpp).o"
-  newest=$(ls -t "$src" kernels/include/bpm/*.hpp kernels/include/bpm/laws/*.hpp \
+  newest=$(ls -t "$src" kernels/include/bpm/*/*.hpp \
            kernels/src/core/io_values.hpp tests/fuzz/*.hpp | head -1)
   if [[ ! -f "$obj" || "$newest" -nt "$obj" ]]; then g++ "${flags[@]}" -c "$src" -o "$obj"; fi
   objects+=("$obj")

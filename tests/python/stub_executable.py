@@ -81,7 +81,7 @@ def main():
         params = json.load(handle)
     required = REQUIRED[name]
     if name == "packing" and params.get("kind") == "bpm":
-        # genesis keys (kernels/include/bpm/genesis.hpp) instead of one radius
+        # genesis keys (kernels/include/bpm/build/genesis.hpp) instead of one radius
         required = [f for f in required if f != "radius_m"] + [
             "genesis", "radius_min_m", "radius_max_m", "isotropic_stress_Pa", "bond_gap_m",
             "floater_contacts", "equilibrium_ratio", "seed"]

@@ -15,7 +15,7 @@
 #include <set>
 #include <string>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace fs = std::filesystem;
 using bpm::json;

@@ -13,8 +13,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "bpm/io.hpp"
-#include "bpm/lattice.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/lattice.hpp"
 
 
 namespace fs = std::filesystem;

@@ -1,8 +1,8 @@
 // The small jointed specimen's compression and wave-run parameters, shared by
 // the joint wave-run tests (test_joint_dynamic.cpp, test_joint_shared_reference.cpp).
 #pragma once
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_dynamic.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
 
 namespace bpm::test {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "bpm/genesis.hpp"
-#include "bpm/lattice.hpp"
-#include "bpm/model.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 namespace bpm::test {
 

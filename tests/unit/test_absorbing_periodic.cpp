@@ -34,9 +34,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

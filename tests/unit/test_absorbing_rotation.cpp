@@ -23,10 +23,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/signal.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/analysis/signal.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

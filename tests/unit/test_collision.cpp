@@ -15,7 +15,7 @@
 #include <ostream>
 #include <vector>
 
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// The column balance of the static stages (kernels/include/bpm/column_balance.hpp,
+// The column balance of the static stages (kernels/include/bpm/scenarios/column_balance.hpp,
 // docs/static_solver.md#the-column-balance), on a bonded hexagonal column of
 // equal balls: the section errors of a column in equilibrium that is given
 // an extra load are that load, in every section; and the correction takes a
@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/column_balance.hpp"
-#include "bpm/joint_compress.hpp"
+#include "bpm/scenarios/column_balance.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

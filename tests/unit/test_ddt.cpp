@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <random>
 
-#include "bpm/ddt.hpp"
-#include "bpm/state.hpp"
+#include "bpm/analysis/ddt.hpp"
+#include "bpm/core/state.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace fs = std::filesystem;
 using bpm::json;

@@ -27,7 +27,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/joint_compress.hpp"
-#include "bpm/relax.hpp"
-#include "bpm/uniaxial.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/relax.hpp"
+#include "bpm/scenarios/uniaxial.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

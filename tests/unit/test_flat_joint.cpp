@@ -33,12 +33,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/ddt.hpp"
-#include "bpm/flat_joint.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_dynamic.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/analysis/ddt.hpp"
+#include "bpm/build/flat_joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "bpm/genesis.hpp"
-#include "bpm/io.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/core/io.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
 // Golden force tables of the contact laws: one generic driver over every
 // tests/golden/<law>.json. The tables are written by tests/golden/make_golden.py
-// from the formulas in the header comments of bpm/laws.hpp, independently of
+// from the formulas in the header comments of bpm/laws/<law>.hpp, independently of
 // the C++ code. Both sides evaluate the same formulas in IEEE double, only
 // sometimes associated differently (e.g. kn*(d_ki*U* + d_kf*(U-U*)) against
 // d_ki*kn*U* + d_kf*kn*(U-U*)), so a relative tolerance of 1e-12 (some
@@ -14,7 +14,7 @@
 #include <set>
 #include <string>
 
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 
 namespace fs = std::filesystem;
 

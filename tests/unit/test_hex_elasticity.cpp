@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <map>
 
-#include "bpm/lattice.hpp"
-#include "bpm/uniaxial.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/scenarios/uniaxial.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "bpm/boundary.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/lattice.hpp"
-#include "bpm/neighbours.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/core/stepper.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "bpm/genesis.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

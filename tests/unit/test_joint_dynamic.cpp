@@ -7,13 +7,13 @@
 
 #include <cmath>
 
-#include "bpm/genesis.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_dynamic.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/signal.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/analysis/signal.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "io_test_helpers.hpp"
 #include "joint_run_helpers.hpp"
 #include "physics_helpers.hpp"

@@ -1,11 +1,11 @@
-// dynamic-inject's joint mode as one call (bpm/joint_inject_job.hpp): once
+// dynamic-inject's joint mode as one call (bpm/scenarios/joint_inject_job.hpp): once
 // the run has written a file, a later failure leaves none of its files.
 #include <gtest/gtest.h>
 
-#include "bpm/genesis.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_inject_job.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_inject_job.hpp"
 #include "io_test_helpers.hpp"
 #include "joint_run_helpers.hpp"
 #include "physics_helpers.hpp"

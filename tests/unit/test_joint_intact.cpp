@@ -1,4 +1,4 @@
-// One intact run shared by several joints (bpm/joint_intact.hpp,
+// One intact run shared by several joints (bpm/scenarios/joint_intact.hpp,
 // docs/roughness_study.md#one-intact-run): a joint compressed against an
 // intact reference read from a file reports the same bytes as when it
 // compresses the intact copy itself, and a reference made from another
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bpm/joint_compress.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/boundary.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/genesis.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <cstring>
 #include <functional>
 
-#include "bpm/joint_profile.hpp"
-#include "bpm/roughness.hpp"
+#include "bpm/build/joint_profile.hpp"
+#include "bpm/build/roughness.hpp"
 #include "io_test_helpers.hpp"
 
 namespace {

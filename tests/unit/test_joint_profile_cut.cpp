@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "bpm/joint.hpp"
-#include "bpm/neighbours.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/core/neighbours.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -7,11 +7,11 @@
 
 #include <string>
 
-#include "bpm/genesis.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_dynamic.hpp"
-#include "bpm/joint_shared_reference.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
+#include "bpm/scenarios/joint_shared_reference.hpp"
 #include "io_test_helpers.hpp"
 #include "joint_run_helpers.hpp"
 #include "physics_helpers.hpp"

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <random>
 
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 #include "contact_kernel.hpp"  // internal: the step loop's pair force
 
 namespace {

@@ -27,9 +27,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/ddt.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/analysis/ddt.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/joint_compress.hpp"
-#include "bpm/load_predictor.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/load_predictor.hpp"
+#include "bpm/scenarios/relax.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "bpm/neighbours.hpp"
-#include "bpm/stepper.hpp"  // SimulationError
+#include "bpm/core/neighbours.hpp"
+#include "bpm/core/stepper.hpp"  // SimulationError
 #include "box_cells.hpp"  // internal: the floater reduction's box search
 
 namespace {

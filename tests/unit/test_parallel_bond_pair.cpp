@@ -11,7 +11,7 @@
 #include <cmath>
 #include <vector>
 
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "band_layout.hpp"
-#include "bpm/io.hpp"
-#include "bpm/lattice.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

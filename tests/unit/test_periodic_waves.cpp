@@ -35,8 +35,8 @@
 #include <cstdio>
 #include <string>
 
-#include "bpm/signal.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/analysis/signal.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -1,7 +1,7 @@
-// A run's staged outputs (bpm/staged_directory.hpp): published, they land at
+// A run's staged outputs (bpm/core/staged_directory.hpp): published, they land at
 // the same places under the output directory, replacing files of the same
 // names and merging into its directories; not published, none of them stays.
-#include "bpm/staged_directory.hpp"
+#include "bpm/core/staged_directory.hpp"
 
 #include "cli_test_helpers.hpp"
 

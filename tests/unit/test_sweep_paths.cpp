@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "bpm/laws.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/laws.hpp"
+#include "bpm/core/stepper.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

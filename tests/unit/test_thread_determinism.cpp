@@ -22,11 +22,11 @@
 #include <string>
 
 #include "band_layout.hpp"
-#include "bpm/genesis.hpp"
-#include "bpm/io.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_compress.hpp"
-#include "bpm/joint_dynamic.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -14,9 +14,9 @@
 #include <sstream>
 #include <string>
 
-#include "bpm/boundary.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

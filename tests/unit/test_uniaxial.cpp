@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "bpm/genesis.hpp"
-#include "bpm/uniaxial.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/scenarios/uniaxial.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

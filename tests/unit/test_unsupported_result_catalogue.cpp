@@ -3,7 +3,7 @@
 // too short (extract-waves), and joint spectra in which no joint is seen
 // (fit-ddt). Exit 3, one line "<exe>: stopped: " naming the file and why.
 // Two runs on good records show that the same tools accept what they should.
-#include "bpm/joint_waves.hpp"
+#include "bpm/analysis/joint_waves.hpp"
 #include "catalogue_helpers.hpp"
 
 using namespace catalogue;

@@ -1,8 +1,8 @@
-// The wave runs' record (bpm/wave_record.hpp): channel names and order, the
+// The wave runs' record (bpm/scenarios/wave_record.hpp): channel names and order, the
 // sample times, which steps are sampled, and what a sample holds.
 #include <gtest/gtest.h>
 
-#include "bpm/wave_record.hpp"
+#include "bpm/scenarios/wave_record.hpp"
 
 namespace {
 

@@ -31,8 +31,8 @@
 #include <string>
 #include <vector>
 
-#include "bpm/signal.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/analysis/signal.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include <cmath>
 #include <string>
 
-#include "bpm/wave.hpp"
+#include "bpm/scenarios/wave.hpp"
 #include "physics_helpers.hpp"
 
 namespace {

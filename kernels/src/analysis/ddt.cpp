@@ -1,4 +1,4 @@
-#include "bpm/ddt.hpp"
+#include "bpm/analysis/ddt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <eigen3/Eigen/Dense>
 #include <eigen3/unsupported/Eigen/LevenbergMarquardt>
 
-#include "bpm/joint_waves.hpp"
-#include "bpm/state.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/core/state.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm::ddt {
 

@@ -13,9 +13,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/ddt.hpp"
-#include "bpm/joint_waves.hpp"
-#include "bpm/state.hpp"
+#include "bpm/analysis/ddt.hpp"
+#include "bpm/analysis/joint_waves.hpp"
+#include "bpm/core/state.hpp"
 
 namespace bpm::ddt {
 

@@ -1,9 +1,9 @@
-#include "bpm/joint_waves.hpp"
+#include "bpm/analysis/joint_waves.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/signal.hpp"
+#include "bpm/analysis/signal.hpp"
 
 namespace bpm {
 

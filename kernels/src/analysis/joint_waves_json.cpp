@@ -2,7 +2,7 @@
 // extract-waves writes and fit-ddt reads (joint_waves.hpp).
 #include <complex>
 
-#include "bpm/joint_waves.hpp"
+#include "bpm/analysis/joint_waves.hpp"
 
 namespace bpm {
 

@@ -1,4 +1,4 @@
-#include "bpm/signal.hpp"
+#include "bpm/analysis/signal.hpp"
 
 #include <fftw3.h>
 

@@ -1,10 +1,10 @@
-#include "bpm/flat_joint.hpp"
+#include "bpm/build/flat_joint.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <variant>
 
-#include "bpm/boundary.hpp"
+#include "bpm/core/boundary.hpp"
 
 namespace bpm {
 

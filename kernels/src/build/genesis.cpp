@@ -1,13 +1,13 @@
 // Genesis of the BPM, steps 1-5 (see genesis.hpp and docs/genesis.md).
-#include "bpm/genesis.hpp"
+#include "bpm/build/genesis.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/neighbours.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/scenarios/relax.hpp"
 #include "genesis_vessel.hpp"
 
 namespace bpm {

@@ -1,8 +1,8 @@
 // Parameters of the BPM genesis (see genesis.hpp and docs/genesis.md).
 #include <cmath>
 
-#include "bpm/genesis.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/scenarios/relax.hpp"
 
 namespace bpm {
 

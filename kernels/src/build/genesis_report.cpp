@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bpm/boundary.hpp"
-#include "bpm/genesis.hpp"
-#include "bpm/lattice.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/build/lattice.hpp"
 
 namespace bpm {
 

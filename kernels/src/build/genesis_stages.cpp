@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "bpm/genesis.hpp"
-#include "bpm/progress.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/build/genesis.hpp"
+#include "bpm/core/progress.hpp"
+#include "bpm/core/stepper.hpp"
 #include "box_cells.hpp"
 #include "genesis_vessel.hpp"
 

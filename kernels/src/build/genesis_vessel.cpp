@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/local_damping.hpp"
-#include "bpm/neighbours.hpp"
-#include "bpm/state.hpp"
+#include "bpm/core/local_damping.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/core/state.hpp"
 
 namespace bpm::detail {
 

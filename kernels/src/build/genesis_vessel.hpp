@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bpm/neighbours.hpp"
-#include "bpm/progress.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/core/progress.hpp"
 
 namespace bpm::detail {
 

@@ -1,10 +1,10 @@
-#include "bpm/joint.hpp"
+#include "bpm/build/joint.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/neighbours.hpp"
-#include "bpm/roughness.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/build/roughness.hpp"
 #include "joint_surface.hpp"
 
 namespace bpm {

@@ -1,5 +1,5 @@
 // The profile generators and z(s) (docs/joint_profiles.md#generators).
-#include "bpm/joint_profile.hpp"
+#include "bpm/build/joint_profile.hpp"
 
 #include <fftw3.h>
 

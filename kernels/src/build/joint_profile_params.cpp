@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "bpm/joint_profile.hpp"
-#include "bpm/state.hpp"  // kTwoPi
+#include "bpm/build/joint_profile.hpp"
+#include "bpm/core/state.hpp"  // kTwoPi
 
 namespace bpm {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "bpm/roughness.hpp"
+#include "bpm/build/roughness.hpp"
 
 namespace bpm {
 

@@ -1,7 +1,7 @@
 // The lines a joint is cut along and the roughness of the ball surfaces the
 // cut leaves (docs/joint_profiles.md#the-cut). Internal to the joint cut.
 #pragma once
-#include "bpm/joint.hpp"
+#include "bpm/build/joint.hpp"
 
 namespace bpm {
 

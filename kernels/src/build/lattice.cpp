@@ -1,8 +1,8 @@
-#include "bpm/lattice.hpp"
+#include "bpm/build/lattice.hpp"
 
 #include <cmath>
 
-#include "bpm/neighbours.hpp"
+#include "bpm/core/neighbours.hpp"
 
 namespace bpm {
 

@@ -1,12 +1,12 @@
 // Roughness measures (docs/joint_profiles.md#measures).
-#include "bpm/roughness.hpp"
+#include "bpm/build/roughness.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numeric>
 
-#include "bpm/signal.hpp"
+#include "bpm/analysis/signal.hpp"
 
 namespace bpm {
 

@@ -1,4 +1,4 @@
-#include "bpm/boundary.hpp"
+#include "bpm/core/boundary.hpp"
 
 #include <map>
 

@@ -1,4 +1,4 @@
-#include "bpm/command_line.hpp"
+#include "bpm/core/command_line.hpp"
 
 #include <CLI/CLI.hpp>
 

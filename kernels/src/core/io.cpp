@@ -1,4 +1,4 @@
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 #include <cstdio>
 #include <cstring>

@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace bpm {
 

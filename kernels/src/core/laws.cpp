@@ -1,6 +1,6 @@
 // The registry's generated functions: each loops over the alternatives of
 // ContactLaw at compile time, so no law is named here.
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 
 #include <utility>
 

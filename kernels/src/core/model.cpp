@@ -1,4 +1,4 @@
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "bpm/neighbours.hpp"
+#include "bpm/core/neighbours.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "bpm/stepper.hpp"  // SimulationError
+#include "bpm/core/stepper.hpp"  // SimulationError
 
 namespace bpm {
 

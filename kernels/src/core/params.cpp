@@ -1,4 +1,4 @@
-#include "bpm/params.hpp"
+#include "bpm/core/params.hpp"
 
 #include <cmath>
 #include <fstream>

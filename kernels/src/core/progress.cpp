@@ -1,4 +1,4 @@
-#include "bpm/progress.hpp"
+#include "bpm/core/progress.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "bpm/staged_directory.hpp"
+#include "bpm/core/staged_directory.hpp"
 
 #include <filesystem>
 #include <system_error>

@@ -1,4 +1,4 @@
-#include "bpm/state.hpp"
+#include "bpm/core/state.hpp"
 
 #include <stdexcept>
 

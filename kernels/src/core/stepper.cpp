@@ -1,12 +1,12 @@
-// The step of the explicit integrator (the algorithm is in bpm/stepper.hpp
+// The step of the explicit integrator (the algorithm is in bpm/core/stepper.hpp
 // and docs/step_loop.md) and the boundary balls' part of it. The contact
 // forces and the free balls' advance are the sweep's (src/sweep/sweep.cpp).
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/local_damping.hpp"
+#include "bpm/core/local_damping.hpp"
 #include "sweep.hpp"
 
 namespace bpm {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "bpm/neighbours.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/neighbours.hpp"
+#include "bpm/core/stepper.hpp"
 #include "sweep.hpp"
 
 namespace bpm {

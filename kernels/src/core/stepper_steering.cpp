@@ -1,9 +1,9 @@
-// FIRE's steering inside the step (bpm/fire.hpp, docs/static_solver.md):
+// FIRE's steering inside the step (bpm/scenarios/fire.hpp, docs/static_solver.md):
 // the boundary balls' part of it and the sums FIRE reads. The free balls'
 // part is in src/sweep/advance_band.hpp.
 #include <algorithm>
 
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 #include "sweep.hpp"
 
 namespace bpm {

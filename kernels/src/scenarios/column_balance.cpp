@@ -1,4 +1,4 @@
-#include "bpm/column_balance.hpp"
+#include "bpm/scenarios/column_balance.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "bpm/fire.hpp"
+#include "bpm/scenarios/fire.hpp"
 
 #include <algorithm>
 #include <cmath>

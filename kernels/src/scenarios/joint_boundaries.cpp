@@ -1,9 +1,9 @@
 // The boundaries of the joint wave runs (joint_dynamic.hpp), P and S.
 #include <memory>
 
-#include "bpm/joint_dynamic.hpp"
-#include "bpm/shear_sides.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
+#include "bpm/scenarios/shear_sides.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 namespace bpm {
 

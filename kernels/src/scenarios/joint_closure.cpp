@@ -7,7 +7,7 @@
 #include <eigen3/Eigen/Dense>
 #include <eigen3/unsupported/Eigen/LevenbergMarquardt>
 
-#include "bpm/joint_compress.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 
 namespace bpm {
 

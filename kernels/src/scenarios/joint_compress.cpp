@@ -1,16 +1,16 @@
-#include "bpm/joint_compress.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
-#include "bpm/boundary.hpp"
-#include "bpm/io.hpp"
-#include "bpm/joint.hpp"
-#include "bpm/joint_intact.hpp"
-#include "bpm/load_predictor.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/joint.hpp"
+#include "bpm/scenarios/joint_intact.hpp"
+#include "bpm/scenarios/load_predictor.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 
@@ -218,7 +218,7 @@ json joint_law_curve(const JointBilinearLaw& law, double r_min) {
   }
   return {{"u_star_m", u_star}, {"r_min_m", r_min}, {"params", law_to_json(JointBilinearLaw{law})},
           {"normal", normal}, {"shear", shear},
-          {"source", "JointBilinearLaw::force evaluated by compress (kernels/include/bpm/laws.hpp)"}};
+          {"source", "JointBilinearLaw::force evaluated by compress (kernels/include/bpm/laws/joint_bilinear.hpp)"}};
 }
 
 json run_joint_compression(Model& m, const json& j, const std::string& out_dir,

@@ -1,4 +1,4 @@
-#include "bpm/joint_dynamic.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,10 +6,10 @@
 #include <memory>
 #include <unordered_map>
 
-#include "bpm/boundary.hpp"
-#include "bpm/progress.hpp"
-#include "bpm/wave.hpp"
-#include "bpm/wave_record.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/progress.hpp"
+#include "bpm/scenarios/wave.hpp"
+#include "bpm/scenarios/wave_record.hpp"
 
 namespace bpm {
 

@@ -1,11 +1,11 @@
-// The joint mode of dynamic-inject (bpm/joint_inject_job.hpp).
-#include "bpm/joint_inject_job.hpp"
+// The joint mode of dynamic-inject (bpm/scenarios/joint_inject_job.hpp).
+#include "bpm/scenarios/joint_inject_job.hpp"
 
 #include <filesystem>
 
-#include "bpm/io.hpp"
-#include "bpm/joint_dynamic.hpp"
-#include "bpm/joint_shared_reference.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
+#include "bpm/scenarios/joint_shared_reference.hpp"
 
 namespace bpm {
 namespace {

@@ -1,8 +1,8 @@
-#include "bpm/joint_intact.hpp"
+#include "bpm/scenarios/joint_intact.hpp"
 
 #include <cstring>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace bpm {
 

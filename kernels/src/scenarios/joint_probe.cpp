@@ -20,9 +20,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bpm/joint_compress.hpp"
-#include "bpm/shear_sides.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/scenarios/shear_sides.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

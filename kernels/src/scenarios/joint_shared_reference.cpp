@@ -1,6 +1,6 @@
 // The shared intact reference record (joint_shared_reference.hpp,
 // docs/roughness_study.md#one-intact-run).
-#include "bpm/joint_shared_reference.hpp"
+#include "bpm/scenarios/joint_shared_reference.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The transition's parameters and report as JSON, and the settled states the
 // frequency series and the S runs start from (joint_dynamic.hpp, SettledState;
 // docs/joint_shear.md#one-transition-per-state).
-#include "bpm/joint_dynamic.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
 
 namespace bpm {
 

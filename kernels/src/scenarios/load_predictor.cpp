@@ -1,4 +1,4 @@
-#include "bpm/load_predictor.hpp"
+#include "bpm/scenarios/load_predictor.hpp"
 
 namespace bpm {
 

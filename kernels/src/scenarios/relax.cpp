@@ -1,9 +1,9 @@
-#include "bpm/relax.hpp"
+#include "bpm/scenarios/relax.hpp"
 
 #include <algorithm>
 #include <optional>
 
-#include "bpm/progress.hpp"
+#include "bpm/core/progress.hpp"
 
 namespace bpm {
 

@@ -1,6 +1,6 @@
-#include "bpm/shear_sides.hpp"
+#include "bpm/scenarios/shear_sides.hpp"
 
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

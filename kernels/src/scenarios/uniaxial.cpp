@@ -1,9 +1,9 @@
-#include "bpm/uniaxial.hpp"
+#include "bpm/scenarios/uniaxial.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "bpm/boundary.hpp"
+#include "bpm/core/boundary.hpp"
 
 namespace bpm {
 

@@ -1,10 +1,10 @@
-#include "bpm/wave.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "bpm/wave_record.hpp"
+#include "bpm/scenarios/wave_record.hpp"
 
 namespace bpm {
 

@@ -1,8 +1,8 @@
-#include "bpm/wave_record.hpp"
+#include "bpm/scenarios/wave_record.hpp"
 
 #include <string>
 
-#include "bpm/progress.hpp"
+#include "bpm/core/progress.hpp"
 
 namespace bpm {
 

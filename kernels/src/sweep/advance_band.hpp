@@ -1,6 +1,6 @@
 // The integration half of the fused sweep: central differences for the
 // free balls of one band, with optional PFC local damping and optional
-// FIRE steering (bpm/fire.hpp, docs/static_solver.md).
+// FIRE steering (bpm/scenarios/fire.hpp, docs/static_solver.md).
 //
 // Steering mixes each velocity with the ball's resultant of the step before,
 // v <- keep v + push F_last (rotation: omega <- keep omega + push M_last / r^2,
@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstdint>
 
-#include "bpm/local_damping.hpp"
-#include "bpm/state.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/local_damping.hpp"
+#include "bpm/core/state.hpp"
+#include "bpm/core/stepper.hpp"
 #include "accumulators.hpp"
 
 namespace bpm::detail {
@@ -54,7 +54,7 @@ inline SteerSums advance_band(Particles& p, std::uint32_t b, std::uint32_t e, Ac
       w = steer.keep * w + steer.push * m_out[q] / (r * r);
     }
     fx_out[q] = fx; fy_out[q] = fy; m_out[q] = mz;
-    if constexpr (kDamped) {  // PFC local damping (bpm/local_damping.hpp)
+    if constexpr (kDamped) {  // PFC local damping (bpm/core/local_damping.hpp)
       fx = locally_damped(fx, ux, alpha);
       fy = locally_damped(fy, uy, alpha);
       mz = locally_damped(mz, w, alpha);

@@ -23,8 +23,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bpm/laws.hpp"
-#include "bpm/state.hpp"
+#include "bpm/core/laws.hpp"
+#include "bpm/core/state.hpp"
 #include "contact_staging.hpp"
 #include "octet_group.hpp"
 

@@ -13,7 +13,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"
 #include "contact_staging.hpp"

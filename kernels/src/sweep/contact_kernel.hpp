@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 
 namespace bpm::detail {
 

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "bpm/lanes.hpp"
+#include "bpm/core/lanes.hpp"
 #include "accumulators.hpp"
 #include "contact_kernel.hpp"
 #include "contact_staging.hpp"

@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "bpm/laws.hpp"
+#include "bpm/core/laws.hpp"
 #include "contact_group.hpp"
 #include "contact_kernel.hpp"
 #include "contact_scatter.hpp"

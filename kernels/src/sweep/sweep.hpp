@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bpm/model.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/core/stepper.hpp"
 #include "accumulators.hpp"
 #include "band_layout.hpp"
 

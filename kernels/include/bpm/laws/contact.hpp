@@ -10,13 +10,13 @@
 //   force(geometry, history) -> response       pure: no state but its arguments
 //   stored_energy(geometry, history) -> J      energy held by the contact's springs
 //   stiffness(r_min) -> StiffnessBound         upper bounds, for the critical timestep
-// and is listed once in the registry (bpm/laws.hpp). See docs/contact_laws.md.
+// and is listed once in the registry (bpm/core/laws.hpp). See docs/contact_laws.md.
 #pragma once
 #include <array>
 
-#include "bpm/lanes.hpp"
-#include "bpm/params.hpp"
-#include "bpm/state.hpp"  // kBondSlots
+#include "bpm/core/lanes.hpp"
+#include "bpm/core/params.hpp"
+#include "bpm/core/state.hpp"  // kBondSlots
 
 namespace bpm {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "bpm/joint_profile.hpp"
+#include "bpm/build/joint_profile.hpp"
 
 namespace bpm {
 

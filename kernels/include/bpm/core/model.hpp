@@ -4,8 +4,8 @@
 #pragma once
 #include <vector>
 
-#include "bpm/laws.hpp"
-#include "bpm/state.hpp"
+#include "bpm/core/laws.hpp"
+#include "bpm/core/state.hpp"
 
 namespace bpm {
 

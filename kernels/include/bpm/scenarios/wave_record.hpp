@@ -1,19 +1,19 @@
-// The record both wave scenarios keep, the resolution runs (bpm/wave.hpp)
-// and the runs across a joint (bpm/joint_dynamic.hpp): every record_every
+// The record both wave scenarios keep, the resolution runs (bpm/scenarios/wave.hpp)
+// and the runs across a joint (bpm/scenarios/joint_dynamic.hpp): every record_every
 // steps, each probe ball's vy and vx, then the velocity injected at the
 // bottom. Channels s<k>p<c>_vy and s<k>p<c>_vx for ball c of section k, then
 // input_vy (P wave) or input_vx (S wave). Velocities live at half steps, so
-// sample n is at t = (n record_every + 1/2) dt (bpm/io.hpp, Traces).
+// sample n is at t = (n record_every + 1/2) dt (bpm/core/io.hpp, Traces).
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "bpm/io.hpp"
-#include "bpm/state.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/core/state.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 namespace bpm {
 

@@ -5,7 +5,7 @@
 #pragma once
 #include <vector>
 
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

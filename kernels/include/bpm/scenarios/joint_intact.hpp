@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "bpm/joint_compress.hpp"
+#include "bpm/scenarios/joint_compress.hpp"
 
 namespace bpm {
 

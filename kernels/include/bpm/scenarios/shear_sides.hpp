@@ -9,8 +9,8 @@
 #pragma once
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/model.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

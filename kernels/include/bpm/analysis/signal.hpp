@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "bpm/io.hpp"
+#include "bpm/core/io.hpp"
 
 namespace bpm {
 

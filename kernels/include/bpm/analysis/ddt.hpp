@@ -18,7 +18,7 @@
 #include <complex>
 #include <vector>
 
-#include "bpm/params.hpp"
+#include "bpm/core/params.hpp"
 
 namespace bpm {
 

@@ -13,7 +13,7 @@
 #pragma once
 #include <vector>
 
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

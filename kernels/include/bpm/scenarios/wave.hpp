@@ -6,8 +6,8 @@
 #pragma once
 #include <vector>
 
-#include "bpm/io.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

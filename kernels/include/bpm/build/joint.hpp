@@ -5,8 +5,8 @@
 #pragma once
 #include <optional>
 
-#include "bpm/joint_profile.hpp"
-#include "bpm/model.hpp"
+#include "bpm/build/joint_profile.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

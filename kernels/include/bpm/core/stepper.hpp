@@ -17,8 +17,8 @@
 #include <memory>
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/model.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

@@ -24,11 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/load_predictor.hpp"
-#include "bpm/model.hpp"
-#include "bpm/relax.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/scenarios/load_predictor.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/scenarios/relax.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

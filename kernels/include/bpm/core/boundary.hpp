@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "bpm/params.hpp"
+#include "bpm/core/params.hpp"
 
 namespace bpm {
 

@@ -12,8 +12,8 @@
 #pragma once
 #include <cstddef>
 
-#include "bpm/lattice.hpp"
-#include "bpm/model.hpp"
+#include "bpm/build/lattice.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

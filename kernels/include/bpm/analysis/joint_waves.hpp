@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "bpm/io.hpp"
-#include "bpm/lattice.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/build/lattice.hpp"
 
 namespace bpm {
 

@@ -14,7 +14,7 @@
 // Rotations enter with the ball radius as lever, omega r and M / r, so that
 // |v| and |F| add quantities of one unit.
 #pragma once
-#include "bpm/stepper.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

@@ -3,17 +3,17 @@
 //
 // --state is the compressed jointed state; the reference is the intact
 // specimen compressed to the same stress_Pa (`compress` mode joint writes it
-// as states/intact/<stress>MPa.bin, bpm/joint_compress.hpp). Both runs get
+// as states/intact/<stress>MPa.bin, bpm/scenarios/joint_compress.hpp). Both runs get
 // the same transition and pulse and record at the same positions
-// (bpm/joint_dynamic.hpp); the traces are the inputs of `extract-waves` joint
+// (bpm/scenarios/joint_dynamic.hpp); the traces are the inputs of `extract-waves` joint
 // mode, the snapshots the joint run's ball velocities around the joint while
 // the wave crosses it. probes_from and reference_from share one intact
 // record between the joints cut into one specimen
-// (bpm/joint_shared_reference.hpp).
+// (bpm/scenarios/joint_shared_reference.hpp).
 #pragma once
 #include <string>
 
-#include "bpm/params.hpp"
+#include "bpm/core/params.hpp"
 
 namespace bpm {
 

@@ -16,9 +16,9 @@
 #pragma once
 #include <string>
 
-#include "bpm/fire.hpp"
-#include "bpm/load_predictor.hpp"
-#include "bpm/stepper.hpp"
+#include "bpm/scenarios/fire.hpp"
+#include "bpm/scenarios/load_predictor.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 

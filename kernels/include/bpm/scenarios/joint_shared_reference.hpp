@@ -8,8 +8,8 @@
 // (`shared_reference`) instead of a run of the intact copy per joint.
 #include <string>
 
-#include "bpm/io.hpp"
-#include "bpm/joint_dynamic.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/scenarios/joint_dynamic.hpp"
 
 namespace bpm {
 

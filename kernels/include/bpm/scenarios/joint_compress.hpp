@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "bpm/boundary.hpp"
-#include "bpm/column_balance.hpp"
-#include "bpm/model.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/core/boundary.hpp"
+#include "bpm/scenarios/column_balance.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/scenarios/relax.hpp"
 
 namespace bpm {
 
@@ -163,7 +163,7 @@ std::vector<double> local_fit_tangent(const std::vector<double>& stress,
 // closure report with the joint report and contact maps. The intact run is
 // saved as <out_dir>/intact.json; with `intact_from` it is not run but read
 // from <intact_from>/intact.json, which must have been made from the same
-// specimen, joint height, gauge and schedule (bpm/joint_intact.hpp).
+// specimen, joint height, gauge and schedule (bpm/scenarios/joint_intact.hpp).
 json run_joint_compression(Model& m, const json& params, const std::string& out_dir,
                            const std::string& intact_from = "");
 

@@ -15,8 +15,8 @@
 #pragma once
 #include <vector>
 
-#include "bpm/model.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/scenarios/relax.hpp"
 
 namespace bpm {
 

@@ -31,10 +31,10 @@
 #include <string>
 #include <vector>
 
-#include "bpm/io.hpp"
-#include "bpm/model.hpp"
-#include "bpm/stepper.hpp"
-#include "bpm/wave.hpp"
+#include "bpm/core/io.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/core/stepper.hpp"
+#include "bpm/scenarios/wave.hpp"
 
 namespace bpm {
 

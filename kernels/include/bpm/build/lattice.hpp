@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "bpm/model.hpp"
+#include "bpm/core/model.hpp"
 
 namespace bpm {
 

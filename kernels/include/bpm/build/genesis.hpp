@@ -31,8 +31,8 @@
 #include <string>
 #include <vector>
 
-#include "bpm/model.hpp"
-#include "bpm/relax.hpp"
+#include "bpm/core/model.hpp"
+#include "bpm/scenarios/relax.hpp"
 
 namespace bpm {
 
