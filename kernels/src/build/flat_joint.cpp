@@ -159,8 +159,11 @@ struct LayerContact {
 
 LayerContact layer_contact(const ContactLaw& law, double r) {
   if (const auto* l = std::get_if<LinearBondedLaw>(&law)) return {l->p.kn, l->p.ks, kInf};
-  const auto& j = std::get<JointBilinearLaw>(law).p;
-  return {j.d_ki * j.kn, j.d_ki * j.ks, j.d_radius * r};
+  if (const auto* j = std::get_if<JointBilinearLaw>(&law))
+    return {j->p.d_ki * j->p.kn, j->p.d_ki * j->p.ks, j->p.d_radius * r};
+  // the prestress below is solved for these two laws' first branches only
+  throw InputError("the flat joint's prestress supports the linear_bonded and joint_bilinear "
+                   "laws, not " + law_name(law));
 }
 
 // Vertical force (N) a diagonal contact passes between two rows h apart
