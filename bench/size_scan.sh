@@ -22,7 +22,7 @@ OUT="${OUT:-$BUILD/bench-size}"
 MIN_TIME="${MIN_TIME:-3}"
 # Bytes read + written per particle-step in the octet path of the lattice,
 # counting the write-allocate read of every array written without being
-# read first (README, "The kernel"):
+# read first (docs/speed.md#what-limits-the-step):
 #   per ball  x y vx vy omega radius theta inv_mass inv_inertia (72 B read),
 #             boundary flag (1), x y theta vx vy omega written (48),
 #             resultant fx fy moment written (24 + 24 write-allocate),
