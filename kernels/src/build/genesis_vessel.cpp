@@ -65,6 +65,9 @@ void Vessel::maybe_rebuild() {
   if (2.0 * worst + affine_ > 0.5 * skin_) rebuild();
 }
 
+// 1 + 1e-12: far above the few ulp (2e-16 each) by which d2 and touch^2 round
+constexpr double kApart = 1.0 + 1e-12;
+
 void Vessel::step(double alpha) {
   maybe_rebuild();
   const std::size_t n = x.size();
@@ -75,8 +78,13 @@ void Vessel::step(double alpha) {
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const auto i = pi_[k], j = pj_[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double u = r[i] + r[j] - d;
+    const double d2 = dx * dx + dy * dy, touch = r[i] + r[j];
+    // Most candidates are apart; they skip the square root. kApart leaves
+    // the rounding of d2, touch^2 and the root far behind, so every pair
+    // skipped here has u < 0 below: the same pairs add, the same bits.
+    if (d2 > touch * touch * kApart) continue;
+    const double d = std::sqrt(d2);
+    const double u = touch - d;
     if (u <= 0.0 || d == 0.0) continue;
     const double f = kn * u / d;  // magnitude kn*u along the unit normal
     fx[i] -= f * dx; fy[i] -= f * dy;
