@@ -86,13 +86,19 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
   const double dt = s.dt();  // the step the masses are scaled for
   const bool fire = r.solver == StaticSolver::kFire;
   s.set_damping(fire ? r.fire.local_damping : r.damping);
-  s.measure_forces(true);
   scale_for_static(s.model(), dt);
   std::optional<Fire> steer;
   if (fire) steer.emplace(s, r.fire);
   if (r.predicted) apply_prediction(s, *r.predicted);
   Progress progress(label, r.max_steps);
+  // The contact forces' magnitudes are summed only in the steps whose
+  // equilibrium is tested (a square root a contact): the test reads the last
+  // step alone, and the sum moves nothing.
+  auto tested = [&r](long step) {
+    return (step >= r.min_steps && step % r.check_every == 0) || step == r.max_steps;
+  };
   while (out.steps < r.max_steps) {
+    s.measure_forces(tested(out.steps + 1));
     s.step();
     if (steer) steer->after_step();
     else if (r.predicted && out.steps == 0) s.stop_steering();
@@ -107,6 +113,7 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
     scale_for_static(s.model(), dt);  // new contacts add stiffness
   }
   if (!out.converged) out.ratio = ratio_of(s, r);
+  s.measure_forces(true);  // as before the loop: later steps of the caller's are summed
   s.set_dt(dt);
   return out;
 }
