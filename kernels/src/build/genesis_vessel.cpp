@@ -54,9 +54,25 @@ void Vessel::stretch(double sx, double sy) {
   height *= sy;
 }
 
+// 1 + 1e-12: far above the few ulp (2e-16 each) by which a squared distance
+// and a sum of radii squared round
+constexpr double kApart = 1.0 + 1e-12;
+
 void Vessel::maybe_rebuild() {
   if (stale_ || x_ref_.size() != x.size()) return rebuild();
   // A pair can close by both displacements plus both radius growths.
+  // First a bound without a root per ball: the largest move plus the largest
+  // growth is at least every ball's move plus its growth (sqrt and + round
+  // monotonically; kApart covers a d2 rounded another way), so when the
+  // bound asks for no rebuild, neither would the exact test: the same steps
+  // rebuild.
+  double move2 = 0.0, growth = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
+    move2 = std::max(move2, dx * dx + dy * dy);
+    growth = std::max(growth, std::abs(r[i] - r_ref_[i]));
+  }
+  if (!(2.0 * (std::sqrt(move2) + growth) * kApart + affine_ > 0.5 * skin_)) return;
   double worst = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
@@ -64,9 +80,6 @@ void Vessel::maybe_rebuild() {
   }
   if (2.0 * worst + affine_ > 0.5 * skin_) rebuild();
 }
-
-// 1 + 1e-12: far above the few ulp (2e-16 each) by which d2 and touch^2 round
-constexpr double kApart = 1.0 + 1e-12;
 
 void Vessel::step(double alpha) {
   maybe_rebuild();
