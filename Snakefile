@@ -38,6 +38,7 @@ include: "pipeline/rules/resolution.smk"  # before database.smk: it adds run rec
 include: "pipeline/rules/speed_estimators.smk"  # after resolution.smk, before database.smk
 include: "pipeline/rules/shear_resolution.smk"  # S waves in the packings; after resolution.smk
 include: "pipeline/rules/rock.smk"  # before database.smk: it adds run records
+include: "pipeline/rules/rock_seeds.smk"  # on request only: `snakemake rock_seeds`, not in all
 include: "pipeline/rules/joint.smk"  # before database.smk: it adds run records
 include: "pipeline/rules/joint_series.smk"  # the frequency series' runs (joint.smk's summary reads them)
 include: "pipeline/rules/joint_figures.smk"

@@ -61,6 +61,11 @@ packings:
     c_p_guess_m_s: 4191.0
     c_s_guess_m_s: 2560.0
 
+# The rock's realization scatter, on request only: `pipeline/reproduce.sh paper rock_seeds`
+# rebuilds the BPM with each seed and tests it (docs/genesis.md#realization-scatter).
+rock_seeds:
+  seeds: [2, 3, 4, 5]
+
 # Uniaxial compression of the BPM (Sect. 2.3, Fig. 4).
 uniaxial:
   stresses_Pa: [1.0e+7, 2.0e+7, 4.0e+7, 6.0e+7, 8.0e+7, 1.0e+8, 1.2e+8]

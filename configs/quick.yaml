@@ -11,6 +11,10 @@ specimen:
 # built in seconds. It runs the whole BPM branch: the calibration, the six wave runs, the
 # uniaxial test, and (at the joint's size) the joint chain below.
 
+# The realization scatter (`snakemake rock_seeds`, the pipeline test): one more rock.
+rock_seeds:
+  seeds: [2]
+
 # Three stresses of the paper's seven: the test shows E and nu are measured, not their value.
 uniaxial:
   stresses_Pa: [2.0e+7, 6.0e+7, 1.2e+8]

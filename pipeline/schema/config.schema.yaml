@@ -303,6 +303,30 @@ properties:
           maximum: 100.0
         default: [0.1, 1.0, 3.0]
 
+  rock_seeds:
+    description: >
+      The rock's realization scatter, on request only (`snakemake rock_seeds`;
+      pipeline/rules/rock_seeds.smk, docs/genesis.md#realization-scatter): every kind bpm
+      packing is built again with each of these seeds, its other keys unchanged, and given the
+      uniaxial test of `uniaxial`.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      seeds:
+        description: >
+          Seeds of the rebuilt rocks, other than the packings' own seed (their rock is the
+          study's and is listed beside them).
+        unit: "1"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: integer
+          minimum: 0
+          maximum: 9007199254740992
+        default: [2, 3, 4, 5]
+
   uniaxial:
     description: >
       Uniaxial compression of every kind bpm packing (Sect. 2.3, Fig. 4;

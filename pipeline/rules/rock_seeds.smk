@@ -1,0 +1,121 @@
+# The rock's realization scatter (docs/genesis.md#realization-scatter), on request only:
+# `pipeline/reproduce.sh paper rock_seeds`, not in all. Every kind bpm packing is built again
+# with each seed of rock_seeds.seeds, all its other keys as they are, and given the study's
+# uniaxial test; the summary sets these rocks beside the study's own. Included after rock.smk;
+# study_params.check_consistency has already refused a seed that is a packing's own.
+SEEDS_DIR = f"{RESULTS}/rock_seeds"
+ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
+
+
+def seed_rock_files(name):
+    """`name` (packing/report.json, uniaxial/result.json, ...) of every rebuilt rock."""
+    return expand(f"{SEEDS_DIR}/{{case}}/seed{{seed}}/{name}", case=ROCK_CASES, seed=ROCK_SEEDS)
+
+
+def seed_summary_args():
+    """CASE SEED PACKING_REPORT UNIAXIAL_RESULT for the study's own rocks and the rebuilt ones."""
+    args = []
+    for case in ROCK_CASES:
+        args += [case, str(config["packings"][case].get("seed", 1)),
+                 f"{RESULTS}/packing/{case}/report.json", f"{RESULTS}/uniaxial/{case}/result.json"]
+        for seed in ROCK_SEEDS:
+            base = f"{SEEDS_DIR}/{case}/seed{seed}"
+            args += [case, seed, f"{base}/packing/report.json", f"{base}/uniaxial/result.json"]
+    return args
+
+
+rule rock_seed_packing:
+    input:
+        exe=os.path.join(BIN, "packing"),
+    output:
+        state=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/state.bin",
+        report=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/report.json",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/run.json",
+    log:
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/log",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        resolved=lambda w: dict(study_params.packing_params(config, w.case), seed=int(w.seed)),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    run:
+        stage_runner.run_stage(
+            stage="packing", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            params=params.resolved, params_path=output.params, run_path=output.run,
+            log_path=log[0], metrics_json=output.report, repo_dir=REPO, threads=threads,
+            args=["--out", output.state, "--report", output.report])
+
+
+rule rock_seed_uniaxial:
+    input:
+        exe=os.path.join(BIN, "compress"),
+        state=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/state.bin",
+    output:
+        result=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/uniaxial/result.json",
+        state=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/uniaxial/state.bin",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/uniaxial/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/uniaxial/run.json",
+    log:
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/uniaxial/log",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        resolved=lambda w: uniaxial_params(config),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    run:
+        stage_runner.run_stage(
+            stage="uniaxial", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            params=params.resolved, params_path=output.params, run_path=output.run,
+            log_path=log[0], metrics_json=output.result, repo_dir=REPO, threads=threads,
+            args=["--state", input.state, "--out-dir", os.path.dirname(output.result)])
+
+
+rule rock_seeds_database:
+    input:
+        tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
+        helpers=os.path.join(REPO, "pipeline/db_query.py"),
+        runs=[f"{RESULTS}/{stage}/{c}/run.json" for c in ROCK_CASES for stage in ("packing", "uniaxial")]
+        + seed_rock_files("packing/run.json") + seed_rock_files("uniaxial/run.json"),
+    output:
+        f"{SEEDS_DIR}/results.sqlite",
+    log:
+        f"{SEEDS_DIR}/results.sqlite.log",
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        "{input.tool} ingest --db {output} {input.runs} 2> {log}"
+
+
+rule rock_seeds_summary:
+    input:
+        script=os.path.join(REPO, "pipeline/rock_seeds.py"),
+        own=[f for c in ROCK_CASES
+             for f in (f"{RESULTS}/packing/{c}/report.json", f"{RESULTS}/uniaxial/{c}/result.json")],
+        reports=seed_rock_files("packing/report.json"),
+        results=seed_rock_files("uniaxial/result.json"),
+    output:
+        json=f"{SEEDS_DIR}/summary.json",
+        md=f"{SEEDS_DIR}/summary.md",
+    log:
+        f"{SEEDS_DIR}/summary.log",
+    params:
+        rocks=seed_summary_args(),
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        "/usr/bin/python3 {input.script} {output.json} {output.md} {params.rocks} 2> {log}"
+
+
+# with no kind bpm packing enabled there is no rock to rebuild: nothing to do
+rule rock_seeds:
+    input:
+        [f"{SEEDS_DIR}/summary.md", f"{SEEDS_DIR}/results.sqlite"] if ROCK_CASES else [],
