@@ -1,10 +1,13 @@
 # The rock's realization scatter (docs/genesis.md#realization-scatter), on request only:
 # `pipeline/reproduce.sh paper rock_seeds`, not in all. Every kind bpm packing is built again
 # with each seed of rock_seeds.seeds, all its other keys as they are, and given the study's
-# uniaxial test; the summary sets these rocks beside the study's own. Included after rock.smk;
-# study_params.check_consistency has already refused a seed that is a packing's own.
+# uniaxial test and one P run of the resolution study, at rock_seeds.frequency_Hz; the summary
+# sets these rocks beside the study's own. Included after resolution.smk and rock.smk;
+# study_params.check_consistency has already refused a seed that is a packing's own, and a
+# frequency the resolution study does not run.
 SEEDS_DIR = f"{RESULTS}/rock_seeds"
 ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
+SEED_FREQ = config["rock_seeds"]["frequency_Hz"]
 
 
 def seed_rock_files(name):
@@ -13,15 +16,23 @@ def seed_rock_files(name):
 
 
 def seed_summary_args():
-    """CASE SEED PACKING_REPORT UNIAXIAL_RESULT for the study's own rocks and the rebuilt ones."""
+    """CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES for the study's own rocks and the rebuilt
+    ones."""
     args = []
     for case in ROCK_CASES:
-        args += [case, str(config["packings"][case].get("seed", 1)),
-                 f"{RESULTS}/packing/{case}/report.json", f"{RESULTS}/uniaxial/{case}/result.json"]
+        args += [case, str(config["packings"][case].get("seed", 1)), *own_rock_files(case)]
         for seed in ROCK_SEEDS:
             base = f"{SEEDS_DIR}/{case}/seed{seed}"
-            args += [case, seed, f"{base}/packing/report.json", f"{base}/uniaxial/result.json"]
+            args += [case, seed, f"{base}/packing/report.json", f"{base}/uniaxial/result.json",
+                     f"{base}/waves/waves.json"]
     return args
+
+
+def own_rock_files(case):
+    """The study's own rock: its packing report, uniaxial result and resolution-study waves."""
+    label = study_params.frequency_label(SEED_FREQ)
+    return [f"{RESULTS}/packing/{case}/report.json", f"{RESULTS}/uniaxial/{case}/result.json",
+            f"{RESULTS}/waves/{case}/{label}/waves.json"]
 
 
 rule rock_seed_packing:
@@ -77,12 +88,75 @@ rule rock_seed_uniaxial:
             args=["--state", input.state, "--out-dir", os.path.dirname(output.result)])
 
 
+# The resolution study's P run, with its absorbing speeds: the boundary needs the rock's c_p only
+# roughly (it takes up the wave after it has passed the sections), and the arrivals between
+# sections do not depend on it.
+rule rock_seed_inject:
+    input:
+        exe=os.path.join(BIN, "dynamic-inject"),
+        state=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/state.bin",
+        report=lambda w: speeds_file(w.case),
+    output:
+        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/traces.bin",
+        summary=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/summary.json",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/run.json",
+    log:
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/log",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        static=lambda w: study_params.inject_static_params(config, w.case, SEED_FREQ),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    run:
+        with open(input.report) as handle:
+            report = json.load(handle)
+        stage_runner.run_stage(
+            stage="inject", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            params=study_params.inject_params(params.static, report),
+            params_path=output.params, run_path=output.run, log_path=log[0],
+            metrics_json=output.summary, repo_dir=REPO, threads=threads,
+            args=["--state", input.state, "--traces", output.traces, "--summary", output.summary])
+
+
+rule rock_seed_extract:
+    input:
+        exe=os.path.join(BIN, "extract-waves"),
+        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/traces.bin",
+    output:
+        waves=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/waves.json",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/run.json",
+    log:
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/log",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        resolved=lambda w: study_params.extract_params(config),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    run:
+        stage_runner.run_stage(
+            stage="waves", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            params=params.resolved, params_path=output.params, run_path=output.run,
+            log_path=log[0], metrics_json=output.waves, repo_dir=REPO, threads=threads,
+            args=["--traces", input.traces, "--out", output.waves])
+
+
 rule rock_seeds_database:
     input:
         tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
         helpers=os.path.join(REPO, "pipeline/db_query.py"),
         runs=[f"{RESULTS}/{stage}/{c}/run.json" for c in ROCK_CASES for stage in ("packing", "uniaxial")]
-        + seed_rock_files("packing/run.json") + seed_rock_files("uniaxial/run.json"),
+        + [f"{RESULTS}/{stage}/{c}/{study_params.frequency_label(SEED_FREQ)}/run.json"
+           for c in ROCK_CASES for stage in ("inject", "waves")]
+        + [f for name in ("packing", "uniaxial", "inject", "waves")
+           for f in seed_rock_files(f"{name}/run.json")],
     output:
         f"{SEEDS_DIR}/results.sqlite",
     log:
@@ -97,10 +171,10 @@ rule rock_seeds_database:
 rule rock_seeds_summary:
     input:
         script=os.path.join(REPO, "pipeline/rock_seeds.py"),
-        own=[f for c in ROCK_CASES
-             for f in (f"{RESULTS}/packing/{c}/report.json", f"{RESULTS}/uniaxial/{c}/result.json")],
+        own=[f for c in ROCK_CASES for f in own_rock_files(c)],
         reports=seed_rock_files("packing/report.json"),
         results=seed_rock_files("uniaxial/result.json"),
+        waves=seed_rock_files("waves/waves.json"),
     output:
         json=f"{SEEDS_DIR}/summary.json",
         md=f"{SEEDS_DIR}/summary.md",

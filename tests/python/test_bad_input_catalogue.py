@@ -107,6 +107,8 @@ CONFIG_CASES = [
     ("rock_seed_twice", setting("rock_seeds.seeds", [2, 2]),
      ["rock_seeds.seeds: [2, 2] has non-unique elements"]),
     ("rock_seeds_empty", setting("rock_seeds.seeds", []), ["rock_seeds.seeds: [] is too short"]),
+    ("rock_seeds_frequency_not_run", setting("rock_seeds.frequency_Hz", 15000),
+     ["rock_seeds.frequency_Hz = 15000: not one of waves.frequencies_Hz (allowed: 5000, 10000,"]),
     # a step the wave jobs would refuse, refused before they are scheduled (timestep_check.py)
     ("dt_above_lattice_critical", setting("waves.dt_s", 7e-8),
      ["waves.dt_s = 7e-08 s exceeds the critical wave timestep of packings.hexa_kn_ks "
