@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The rock's realization scatter (docs/genesis.md#realization-scatter): the summary of
-`snakemake rock_seeds`, and the check of its config keys (study_params.check_consistency).
+`snakemake rock_seeds`, and the check of its config keys (made when the target is asked for).
 
   rock_seeds.py OUT.json OUT.md CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES [CASE SEED ...]
 
@@ -39,7 +39,8 @@ def check_rock_seeds(config):
     """The cross-key checks the schema cannot express: each seed rebuilds a rock other than the
     study's own, so a seed equal to a kind bpm packing's own seed is refused, naming both; and
     the own rock's waves at rock_seeds.frequency_Hz come from the resolution study, so that
-    frequency must be one of waves.frequencies_Hz."""
+    frequency must be one of waves.frequencies_Hz. Made only when `rock_seeds` is asked for:
+    the main job does not read these keys, and a study of other frequencies or seeds runs."""
     seeds = config.get("rock_seeds", {}).get("seeds", [])
     f, study = config.get("rock_seeds", {}).get("frequency_Hz"), config["waves"]["frequencies_Hz"]
     if f is not None and f not in study:

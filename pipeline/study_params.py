@@ -273,12 +273,10 @@ def check_consistency(config):
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
     check_joint_profile(config)
     check_roughness(config)
-    check_rock_seeds(config)
     check_wave_timestep(config)
 
 
 from joint_profile_check import check_joint_profile, check_roughness  # noqa: E402
-from rock_seeds import check_rock_seeds  # noqa: E402
 from timestep_check import check_wave_timestep  # noqa: E402
 
 # The joint stages' parameters live in joint_params.py, which reads packing_params above; they

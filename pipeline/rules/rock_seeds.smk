@@ -2,9 +2,8 @@
 # `pipeline/reproduce.sh paper rock_seeds`, not in all. Every kind bpm packing is built again
 # with each seed of rock_seeds.seeds, all its other keys as they are, and given the study's
 # uniaxial test and one P run of the resolution study, at rock_seeds.frequency_Hz; the summary
-# sets these rocks beside the study's own. Included after resolution.smk and rock.smk;
-# study_params.check_consistency has already refused a seed that is a packing's own, and a
-# frequency the resolution study does not run.
+# sets these rocks beside the study's own. Included after resolution.smk and rock.smk.
+import rock_seeds
 SEEDS_DIR = f"{RESULTS}/rock_seeds"
 ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
 SEED_FREQ = config["rock_seeds"]["frequency_Hz"]
@@ -189,7 +188,15 @@ rule rock_seeds_summary:
         "/usr/bin/python3 {input.script} {output.json} {output.md} {params.rocks} 2> {log}"
 
 
-# with no kind bpm packing enabled there is no rock to rebuild: nothing to do
+def checked_rock_seeds(wildcards):
+    """The target's outputs, once its keys pass the cross-key checks (a seed that is a packing's
+    own, a frequency the resolution study does not run: one line naming the key). An input
+    function, so the check is made only when the target is asked for. With no kind bpm
+    packing enabled there is no rock to rebuild: nothing to do."""
+    rock_seeds.check_rock_seeds(config)
+    return [f"{SEEDS_DIR}/summary.md", f"{SEEDS_DIR}/results.sqlite"] if ROCK_CASES else []
+
+
 rule rock_seeds:
     input:
-        [f"{SEEDS_DIR}/summary.md", f"{SEEDS_DIR}/results.sqlite"] if ROCK_CASES else [],
+        checked_rock_seeds,

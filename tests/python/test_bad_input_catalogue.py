@@ -98,17 +98,12 @@ CONFIG_CASES = [
     ("case_name_dot_dot", extra_case(".."),
      ["packings: case name '..' is not allowed: it names a folder outside the study's"]),
     ("case_name_dot", extra_case("."), ["packings: case name '.' is not allowed"]),
-    # the realization scatter's seeds (rock_seeds.py): other rocks than the study's own
-    ("rock_seed_is_the_own_seed", setting("rock_seeds.seeds", [1, 2]),
-     ["rock_seeds.seeds = [1, 2]: holds 1, the seed of packings.bpm itself "
-      "(allowed: seeds other than 1)"]),
+    # the realization scatter's seeds (the schema; the cross-key checks: test_rock_seeds.py)
     ("rock_seed_negative", setting("rock_seeds.seeds", [-1]),
      ["rock_seeds.seeds: -1 is less than the minimum of 0"]),
     ("rock_seed_twice", setting("rock_seeds.seeds", [2, 2]),
      ["rock_seeds.seeds: [2, 2] has non-unique elements"]),
     ("rock_seeds_empty", setting("rock_seeds.seeds", []), ["rock_seeds.seeds: [] is too short"]),
-    ("rock_seeds_frequency_not_run", setting("rock_seeds.frequency_Hz", 15000),
-     ["rock_seeds.frequency_Hz = 15000: not one of waves.frequencies_Hz (allowed: 5000, 10000,"]),
     # a step the wave jobs would refuse, refused before they are scheduled (timestep_check.py)
     ("dt_above_lattice_critical", setting("waves.dt_s", 7e-8),
      ["waves.dt_s = 7e-08 s exceeds the critical wave timestep of packings.hexa_kn_ks "

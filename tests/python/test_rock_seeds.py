@@ -86,6 +86,27 @@ def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, 
     assert not out_json.exists() and not out_md.exists()
 
 
+@pytest.mark.parametrize("override, needle", [
+    ({"rock_seeds": {"seeds": [1, 2]}},
+     "rock_seeds.seeds = [1, 2]: holds 1, the seed of packings.bpm itself "
+     "(allowed: seeds other than 1)"),
+    ({"rock_seeds": {"frequency_Hz": 15000}},
+     "rock_seeds.frequency_Hz = 15000: not one of waves.frequencies_Hz (allowed: 20000, 40000, "
+     "80000, 160000, 200000, 300000)"),
+], ids=["own_seed", "frequency_not_run"])
+def test_cross_key_refusals_stop_the_target_only(tmp_path, write_yaml, override, needle):
+    """Refused, in one line, before any job of `rock_seeds`; the main job, which does not read
+    these keys, still plans."""
+    bad = write_yaml("bad.json", override)
+    target = run_snakemake(tmp_path, "rock_seeds", "-n", "--cores", "1", "--configfile", QUICK,
+                           bad, check=False)
+    assert target.returncode == 1
+    assert needle in target.stdout + target.stderr
+    assert not (tmp_path / "results").exists()
+    main = run_snakemake(tmp_path, "-n", "--cores", "1", "--configfile", QUICK, bad)
+    assert "rule packing:" in main.stdout
+
+
 def test_default_target_does_not_plan_the_rebuilt_rocks(tmp_path):
     plan = run_snakemake(tmp_path, "-n", "--cores", "2", "--configfile", QUICK)
     assert "rock_seed_packing" not in plan.stdout
