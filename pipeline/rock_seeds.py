@@ -2,14 +2,15 @@
 """The rock's realization scatter (docs/genesis.md#realization-scatter): the summary of
 `snakemake rock_seeds`, and the check of its config keys (made when the target is asked for).
 
-  rock_seeds.py OUT.json OUT.md CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES [CASE SEED ...]
+  rock_seeds.py OUT.json OUT.md N CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES_1..WAVES_N [CASE ...]
 
-Each group of five names one rock: the kind bpm packing's case, its seed, the packing report
-(results/<name>/.../report.json), its uniaxial result (result.json) and the waves of its P run
-at rock_seeds.frequency_Hz (waves.json). For every case the summary lists its rocks by seed
-with N, bonds, coordination, porosity, E, nu and c_p, and their mean and sample standard
-deviation. It reads only those files, and writes both outputs through a temporary file, so a
-refusal leaves neither.
+Each group of 4 + N names one rock: the kind bpm packing's case, its seed, the packing report
+(report.json), its uniaxial result (result.json) and the waves (waves.json) of its P runs at the
+N frequencies of rock_seeds.frequencies_Hz. For every case the summary lists its rocks by seed
+with N, bonds, coordination, porosity, E, nu, c_p at each frequency and, with two frequencies
+or more, the dispersion c_p(f_max) / c_p(f_min) - 1 (cross-correlation speeds, as the resolution
+study's summary takes them), and the mean and sample standard deviation of each. It reads only
+those files, and writes both outputs through a temporary file, so a refusal leaves neither.
 """
 import json
 import math
@@ -26,8 +27,6 @@ QUANTITIES = [
     ("E_secant_Pa", "uniaxial", "E_secant_mean", "Pa"),
     ("E_tangent_Pa", "uniaxial", "E_tangent_mean", "Pa"),
     ("poisson_ratio", "uniaxial", "poisson_ratio", "1"),
-    ("c_p_peak_m_s", "waves", "c_p_peak", "m/s"),
-    ("c_p_xcorr_m_s", "waves", "c_p_xcorr", "m/s"),
 ]
 
 
@@ -38,14 +37,15 @@ class SummaryError(Exception):
 def check_rock_seeds(config):
     """The cross-key checks the schema cannot express: each seed rebuilds a rock other than the
     study's own, so a seed equal to a kind bpm packing's own seed is refused, naming both; and
-    the own rock's waves at rock_seeds.frequency_Hz come from the resolution study, so that
-    frequency must be one of waves.frequencies_Hz. Made only when `rock_seeds` is asked for:
-    the main job does not read these keys, and a study of other frequencies or seeds runs."""
-    seeds = config.get("rock_seeds", {}).get("seeds", [])
-    f, study = config.get("rock_seeds", {}).get("frequency_Hz"), config["waves"]["frequencies_Hz"]
-    if f is not None and f not in study:
-        raise ValueError(f"rock_seeds.frequency_Hz = {f}: not one of waves.frequencies_Hz "
-                         f"(allowed: {', '.join(f'{x:g}' for x in study)})")
+    the own rock's waves come from the resolution study, so each of rock_seeds.frequencies_Hz
+    must be one of waves.frequencies_Hz. Made only when `rock_seeds` is asked for: the main job
+    does not read these keys, and a study of other frequencies or seeds runs."""
+    keys = config.get("rock_seeds", {})
+    seeds, study = keys.get("seeds", []), config["waves"]["frequencies_Hz"]
+    for f in keys.get("frequencies_Hz", []):
+        if f not in study:
+            raise ValueError(f"rock_seeds.frequencies_Hz: {f:g} is not one of waves.frequencies_Hz "
+                             f"(allowed: {', '.join(f'{x:g}' for x in study)})")
     for case, pack in config["packings"].items():
         if pack.get("kind") != "bpm" or not pack.get("enabled", True):
             continue
@@ -62,29 +62,45 @@ def read_number(path, values, name):
     return float(value)
 
 
-def values_of(where, data):
-    """The packing report's numbers are top-level keys; the uniaxial result's and the waves'
-    are metrics."""
-    if where == "packing":
-        return data
+def load(path):
+    try:
+        with open(path) as handle:
+            data = json.load(handle)
+    except (OSError, ValueError) as err:
+        raise SummaryError(f"{path}: cannot be read as JSON ({err})")
+    if not isinstance(data, dict):
+        raise SummaryError(f"{path}: not a JSON object")
+    return data
+
+
+def metrics(data):
     return {m.get("name"): m.get("value") for m in data.get("metrics", [])}
 
 
-def rock_row(case, seed, packing_path, uniaxial_path, waves_path):
-    sources = {}
-    for key, path in (("packing", packing_path), ("uniaxial", uniaxial_path), ("waves", waves_path)):
-        try:
-            with open(path) as handle:
-                sources[key] = (path, json.load(handle))
-        except (OSError, ValueError) as err:
-            raise SummaryError(f"{path}: cannot be read as JSON ({err})")
-        if not isinstance(sources[key][1], dict):
-            raise SummaryError(f"{path}: not a JSON object")
-    row = {"case": case, "seed": seed,
-           "frequency_Hz": read_number(waves_path, sources["waves"][1], "frequency_Hz")}
+def label(frequency_Hz):
+    return f"{frequency_Hz / 1000:g}kHz"
+
+
+def rock_row(case, seed, packing_path, uniaxial_path, waves_paths):
+    """One rock's numbers; units: the keys' suffixes (m/s, Pa) or 1."""
+    values = {"packing": (packing_path, load(packing_path)),
+              "uniaxial": (uniaxial_path, metrics(load(uniaxial_path)))}
+    row = {"case": case, "seed": seed}
     for key, where, name, _ in QUANTITIES:
-        path, data = sources[where]
-        row[key] = read_number(path, values_of(where, data), name)
+        row[key] = read_number(*values[where], name)
+    speeds = []
+    for path in waves_paths:
+        waves = load(path)
+        f = read_number(path, waves, "frequency_Hz")
+        speed = metrics(waves)
+        speeds.append((f, read_number(path, speed, "c_p_xcorr"), read_number(path, speed, "c_p_peak")))
+    speeds.sort()
+    row["frequencies_Hz"] = [f for f, _, _ in speeds]
+    for f, xcorr, peak in speeds:
+        row[f"c_p_xcorr_{label(f)}_m_s"] = xcorr
+        row[f"c_p_peak_{label(f)}_m_s"] = peak
+    if len(speeds) > 1:
+        row["dispersion"] = speeds[-1][1] / speeds[0][1] - 1.0
     return row
 
 
@@ -107,62 +123,71 @@ def summarize(rows):
         if len(group) < 2:
             raise SummaryError(f"case {case}: one rock (seed {seeds[0]}) has no scatter; "
                                "give at least two seeds")
-        frequencies = sorted({r["frequency_Hz"] for r in group})
-        if len(frequencies) != 1:
-            raise SummaryError(f"case {case}: the waves are at different frequencies "
-                               f"{frequencies} Hz (allowed: one)")
+        sets = sorted({tuple(r["frequencies_Hz"]) for r in group})
+        if len(sets) != 1 or len(set(sets[0])) != len(sets[0]):
+            raise SummaryError(f"case {case}: the rocks' waves are at the frequencies "
+                               f"{[list(s) for s in sets]} Hz (allowed: one set, each once)")
         group.sort(key=lambda r: r["seed"])
+        numeric = [k for k in group[0] if k not in ("case", "seed", "frequencies_Hz")]
         stats = {}
-        for key, _, _, unit in QUANTITIES:
+        for key in numeric:
             mean, sd = mean_sd([r[key] for r in group])
-            stats[key] = {"mean": mean, "sd": sd, "sd_over_mean": sd / mean, "unit": unit}
-        out[case] = {"frequency_Hz": frequencies[0], "rocks": group, "stats": stats}
+            stats[key] = {"mean": mean, "sd": sd,
+                          "sd_over_mean": sd / abs(mean) if mean else None}
+        out[case] = {"frequencies_Hz": list(sets[0]), "rocks": group, "stats": stats}
     return out
+
+
+def columns(frequencies):
+    """(header, key, scale, format) of the table."""
+    cols = [("N", "n_particles", 1, ".0f"), ("bonds", "n_bonds", 1, ".0f"),
+            ("coordination", "coordination_number", 1, ".3f"),
+            ("porosity (vessel, %)", "porosity_vessel", 100, ".2f"),
+            ("E secant (GPa)", "E_secant_Pa", 1e-9, ".2f"), ("ν", "poisson_ratio", 1, ".4f")]
+    cols += [(f"c_p at {label(f)} (m/s)", f"c_p_xcorr_{label(f)}_m_s", 1, ".0f")
+             for f in frequencies]
+    if len(frequencies) > 1:
+        cols.append((f"dispersion {label(frequencies[0])}–{label(frequencies[-1])} (%)",
+                     "dispersion", 100, "+.2f"))
+    return cols
 
 
 def markdown(summary):
     lines = ["# The rock's realization scatter", "",
              "Each kind bpm packing rebuilt with other seeds and given the study's uniaxial test "
-             "(docs/genesis.md#realization-scatter). sd: the sample standard deviation.", ""]
+             "and P runs (docs/genesis.md#realization-scatter). c_p: cross-correlation speed "
+             "between the speed sections; sd: the sample standard deviation.", ""]
     for case, s in summary.items():
-        khz = f"{s['frequency_Hz'] / 1e3:g} kHz"
-        lines += [f"## {case}", "",
-                  "| seed | N | bonds | coordination | porosity (vessel, %) | E secant (GPa) "
-                  f"| E tangent (GPa) | ν | c_p at {khz}, peak (m/s) | c_p, xcorr (m/s) |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+        cols = columns(s["frequencies_Hz"])
+        lines += [f"## {case}", "", "| seed | " + " | ".join(c[0] for c in cols) + " |",
+                  "|---" * (len(cols) + 1) + "|"]
         for r in s["rocks"]:
-            lines.append(f"| {r['seed']} | {r['n_particles']:.0f} | {r['n_bonds']:.0f} | "
-                         f"{r['coordination_number']:.3f} | {100 * r['porosity_vessel']:.2f} | "
-                         f"{r['E_secant_Pa'] / 1e9:.2f} | {r['E_tangent_Pa'] / 1e9:.2f} | "
-                         f"{r['poisson_ratio']:.4f} | {r['c_p_peak_m_s']:.0f} | "
-                         f"{r['c_p_xcorr_m_s']:.0f} |")
+            cells = [format(r[key] * scale, fmt) for _, key, scale, fmt in cols]
+            lines.append(f"| {r['seed']} | " + " | ".join(cells) + " |")
         st = s["stats"]
-        lines.append(
-            f"| mean ± sd | {st['n_particles']['mean']:.0f} ± {st['n_particles']['sd']:.1f} | "
-            f"{st['n_bonds']['mean']:.0f} ± {st['n_bonds']['sd']:.0f} | "
-            f"{st['coordination_number']['mean']:.3f} ± {st['coordination_number']['sd']:.3f} | "
-            f"{100 * st['porosity_vessel']['mean']:.2f} ± {100 * st['porosity_vessel']['sd']:.2f} | "
-            f"{st['E_secant_Pa']['mean'] / 1e9:.2f} ± {st['E_secant_Pa']['sd'] / 1e9:.2f} | "
-            f"{st['E_tangent_Pa']['mean'] / 1e9:.2f} ± {st['E_tangent_Pa']['sd'] / 1e9:.2f} | "
-            f"{st['poisson_ratio']['mean']:.4f} ± {st['poisson_ratio']['sd']:.4f} | "
-            f"{st['c_p_peak_m_s']['mean']:.0f} ± {st['c_p_peak_m_s']['sd']:.0f} | "
-            f"{st['c_p_xcorr_m_s']['mean']:.0f} ± {st['c_p_xcorr_m_s']['sd']:.0f} |")
-        lines += ["", f"E secant varies by {100 * st['E_secant_Pa']['sd_over_mean']:.1f} %, ν "
-                  f"by {100 * st['poisson_ratio']['sd_over_mean']:.1f} % and c_p (peak) by "
-                  f"{100 * st['c_p_peak_m_s']['sd_over_mean']:.1f} % (sd / mean) over "
+        cells = [f"{format(st[key]['mean'] * scale, fmt)} ± {format(st[key]['sd'] * scale, fmt.lstrip('+'))}"
+                 for _, key, scale, fmt in cols]
+        lines += ["| mean ± sd | " + " | ".join(cells) + " |", ""]
+        lines += [f"E secant varies by {100 * st['E_secant_Pa']['sd_over_mean']:.1f} % and ν by "
+                  f"{100 * st['poisson_ratio']['sd_over_mean']:.1f} % (sd / mean) over "
                   f"{len(s['rocks'])} rocks.", ""]
     return "\n".join(lines)
 
 
 def main(argv):
-    if len(argv) < 7 or (len(argv) - 2) % 5:
+    try:
+        n_waves = int(argv[2])
+        group = 4 + n_waves
+        if n_waves < 1 or len(argv) < 3 + group or (len(argv) - 3) % group:
+            raise ValueError
+    except (IndexError, ValueError):
         sys.exit(__doc__)
-    out_json, out_md, rest = argv[0], argv[1], argv[2:]
+    out_json, out_md, rest = argv[0], argv[1], argv[3:]
     try:
         rows = []
-        for k in range(0, len(rest), 5):
-            case, seed, packing_path, uniaxial_path, waves_path = rest[k:k + 5]
-            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, waves_path))
+        for k in range(0, len(rest), group):
+            case, seed, packing_path, uniaxial_path, *waves_paths = rest[k:k + group]
+            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, waves_paths))
         summary = summarize(rows)
     except SummaryError as err:
         sys.exit(f"rock_seeds: {err}")

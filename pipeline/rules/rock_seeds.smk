@@ -1,37 +1,40 @@
 # The rock's realization scatter (docs/genesis.md#realization-scatter), on request only:
 # `pipeline/reproduce.sh paper rock_seeds`, not in all. Every kind bpm packing is built again
 # with each seed of rock_seeds.seeds, all its other keys as they are, and given the study's
-# uniaxial test and one P run of the resolution study, at rock_seeds.frequency_Hz; the summary
+# uniaxial test and the resolution study's P runs at rock_seeds.frequencies_Hz; the summary
 # sets these rocks beside the study's own. Included after resolution.smk and rock.smk.
 import rock_seeds
 SEEDS_DIR = f"{RESULTS}/rock_seeds"
 ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
-SEED_FREQ = config["rock_seeds"]["frequency_Hz"]
+SEED_FREQS = sorted(config["rock_seeds"]["frequencies_Hz"])
+SEED_FREQ_LABELS = [study_params.frequency_label(f) for f in SEED_FREQS]
 
 
 def seed_rock_files(name):
-    """`name` (packing/report.json, uniaxial/result.json, ...) of every rebuilt rock."""
-    return expand(f"{SEEDS_DIR}/{{case}}/seed{{seed}}/{name}", case=ROCK_CASES, seed=ROCK_SEEDS)
+    """`name` (packing/report.json, waves/{freq}/waves.json, ...) of every rebuilt rock, at
+    every frequency when it names one."""
+    freq = {"freq": SEED_FREQ_LABELS} if "{freq}" in name else {}
+    return expand(f"{SEEDS_DIR}/{{case}}/seed{{seed}}/{name}", case=ROCK_CASES, seed=ROCK_SEEDS,
+                  **freq)
 
 
 def seed_summary_args():
-    """CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES for the study's own rocks and the rebuilt
-    ones."""
-    args = []
+    """N, then CASE SEED PACKING_REPORT UNIAXIAL_RESULT and N WAVES for the study's own rocks and
+    the rebuilt ones (pipeline/rock_seeds.py)."""
+    args = [str(len(SEED_FREQS))]
     for case in ROCK_CASES:
         args += [case, str(config["packings"][case].get("seed", 1)), *own_rock_files(case)]
         for seed in ROCK_SEEDS:
             base = f"{SEEDS_DIR}/{case}/seed{seed}"
             args += [case, seed, f"{base}/packing/report.json", f"{base}/uniaxial/result.json",
-                     f"{base}/waves/waves.json"]
+                     *[f"{base}/waves/{label}/waves.json" for label in SEED_FREQ_LABELS]]
     return args
 
 
 def own_rock_files(case):
     """The study's own rock: its packing report, uniaxial result and resolution-study waves."""
-    label = study_params.frequency_label(SEED_FREQ)
     return [f"{RESULTS}/packing/{case}/report.json", f"{RESULTS}/uniaxial/{case}/result.json",
-            f"{RESULTS}/waves/{case}/{label}/waves.json"]
+            *[f"{RESULTS}/waves/{case}/{label}/waves.json" for label in SEED_FREQ_LABELS]]
 
 
 rule rock_seed_packing:
@@ -87,7 +90,7 @@ rule rock_seed_uniaxial:
             args=["--state", input.state, "--out-dir", os.path.dirname(output.result)])
 
 
-# The resolution study's P run, with its absorbing speeds: the boundary needs the rock's c_p only
+# The resolution study's P runs, with its absorbing speeds: the boundary needs the rock's c_p only
 # roughly (it takes up the wave after it has passed the sections), and the arrivals between
 # sections do not depend on it.
 rule rock_seed_inject:
@@ -96,16 +99,17 @@ rule rock_seed_inject:
         state=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/packing/state.bin",
         report=lambda w: speeds_file(w.case),
     output:
-        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/traces.bin",
-        summary=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/summary.json",
-        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/params.json",
-        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/run.json",
+        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/traces.bin",
+        summary=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/summary.json",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/run.json",
     log:
-        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/log",
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/log",
     wildcard_constraints:
         seed=r"\d+",
     params:
-        static=lambda w: study_params.inject_static_params(config, w.case, SEED_FREQ),
+        static=lambda w: study_params.inject_static_params(
+            config, w.case, study_params.frequency_from_label(config, w.freq)),
     threads: 1
     resources:
         mem_mb=2000,
@@ -114,7 +118,8 @@ rule rock_seed_inject:
         with open(input.report) as handle:
             report = json.load(handle)
         stage_runner.run_stage(
-            stage="inject", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            stage="inject", case=f"{wildcards.case}/seed{wildcards.seed}/{wildcards.freq}",
+            executable=input.exe,
             params=study_params.inject_params(params.static, report),
             params_path=output.params, run_path=output.run, log_path=log[0],
             metrics_json=output.summary, repo_dir=REPO, threads=threads,
@@ -124,13 +129,13 @@ rule rock_seed_inject:
 rule rock_seed_extract:
     input:
         exe=os.path.join(BIN, "extract-waves"),
-        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/traces.bin",
+        traces=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/inject/{{freq}}/traces.bin",
     output:
-        waves=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/waves.json",
-        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/params.json",
-        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/run.json",
+        waves=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/{{freq}}/waves.json",
+        params=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/{{freq}}/params.json",
+        run=f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/{{freq}}/run.json",
     log:
-        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/log",
+        f"{SEEDS_DIR}/{{case}}/seed{{seed}}/waves/{{freq}}/log",
     wildcard_constraints:
         seed=r"\d+",
     params:
@@ -141,7 +146,8 @@ rule rock_seed_extract:
         runtime=10,
     run:
         stage_runner.run_stage(
-            stage="waves", case=f"{wildcards.case}/seed{wildcards.seed}", executable=input.exe,
+            stage="waves", case=f"{wildcards.case}/seed{wildcards.seed}/{wildcards.freq}",
+            executable=input.exe,
             params=params.resolved, params_path=output.params, run_path=output.run,
             log_path=log[0], metrics_json=output.waves, repo_dir=REPO, threads=threads,
             args=["--traces", input.traces, "--out", output.waves])
@@ -152,10 +158,10 @@ rule rock_seeds_database:
         tool=os.path.join(REPO, "pipeline/bpmwave_db.py"),
         helpers=os.path.join(REPO, "pipeline/db_query.py"),
         runs=[f"{RESULTS}/{stage}/{c}/run.json" for c in ROCK_CASES for stage in ("packing", "uniaxial")]
-        + [f"{RESULTS}/{stage}/{c}/{study_params.frequency_label(SEED_FREQ)}/run.json"
-           for c in ROCK_CASES for stage in ("inject", "waves")]
-        + [f for name in ("packing", "uniaxial", "inject", "waves")
-           for f in seed_rock_files(f"{name}/run.json")],
+        + [f"{RESULTS}/{stage}/{c}/{label}/run.json"
+           for c in ROCK_CASES for stage in ("inject", "waves") for label in SEED_FREQ_LABELS]
+        + seed_rock_files("packing/run.json") + seed_rock_files("uniaxial/run.json")
+        + seed_rock_files("inject/{freq}/run.json") + seed_rock_files("waves/{freq}/run.json"),
     output:
         f"{SEEDS_DIR}/results.sqlite",
     log:
@@ -173,7 +179,7 @@ rule rock_seeds_summary:
         own=[f for c in ROCK_CASES for f in own_rock_files(c)],
         reports=seed_rock_files("packing/report.json"),
         results=seed_rock_files("uniaxial/result.json"),
-        waves=seed_rock_files("waves/waves.json"),
+        waves=seed_rock_files("waves/{freq}/waves.json"),
     output:
         json=f"{SEEDS_DIR}/summary.json",
         md=f"{SEEDS_DIR}/summary.md",

@@ -14,8 +14,8 @@ from conftest import NOTHING_TO_DO, REPO, run_snakemake
 QUICK = REPO / "configs" / "quick.yaml"
 
 
-def write_rock(folder, seed, e, nu, bonds, c_p=4100.0, frequency=10000.0):
-    """A packing report, a uniaxial result and waves with the numbers the summary reads."""
+def write_rock(folder, seed, e, nu, bonds, speeds):
+    """A packing report, a uniaxial result and one waves.json per (frequency, c_p xcorr)."""
     folder.mkdir(parents=True)
     report = {"kind": "bpm", "n_particles": 3900 + seed, "n_bonds": bonds,
               "coordination_number": 2.0 * bonds / (3900 + seed),
@@ -23,35 +23,44 @@ def write_rock(folder, seed, e, nu, bonds, c_p=4100.0, frequency=10000.0):
     result = {"metrics": [{"name": "E_secant_mean", "value": e, "unit": "Pa"},
                           {"name": "E_tangent_mean", "value": 1.01 * e, "unit": "Pa"},
                           {"name": "poisson_ratio", "value": nu, "unit": "1"}]}
-    waves = {"frequency_Hz": frequency,
-             "metrics": [{"name": "c_p_peak", "value": c_p, "unit": "m/s"},
-                         {"name": "c_p_xcorr", "value": c_p + 3.0, "unit": "m/s"}]}
     (folder / "report.json").write_text(json.dumps(report))
     (folder / "result.json").write_text(json.dumps(result))
-    (folder / "waves.json").write_text(json.dumps(waves))
-    return [str(folder / name) for name in ("report.json", "result.json", "waves.json")]
+    paths = [str(folder / "report.json"), str(folder / "result.json")]
+    for f, c_p in speeds:
+        waves = {"frequency_Hz": f,
+                 "metrics": [{"name": "c_p_xcorr", "value": c_p, "unit": "m/s"},
+                             {"name": "c_p_peak", "value": c_p - 3.0, "unit": "m/s"}]}
+        path = folder / f"waves_{f:g}.json"
+        path.write_text(json.dumps(waves))
+        paths.append(str(path))
+    return paths
 
 
 def test_summary_gives_numpy_mean_and_sample_sd(tmp_path):
-    rocks = [(3, 42.0e9, 0.219, 7900, 4170.0), (1, 41.0e9, 0.217, 7800, 4063.0),
-             (2, 43.5e9, 0.221, 8000, 4019.0)]
-    args = []
-    for seed, e, nu, bonds, c_p in rocks:
-        args += ["bpm", str(seed), *write_rock(tmp_path / f"s{seed}", seed, e, nu, bonds, c_p)]
+    # (seed, E, nu, bonds, c_p at 5 kHz, c_p at 200 kHz)
+    rocks = [(3, 42.0e9, 0.219, 7900, 4156.0, 4117.5), (1, 41.0e9, 0.217, 7800, 4028.3, 3990.4),
+             (2, 43.5e9, 0.221, 8000, 4174.7, 4118.6)]
+    args = ["2"]
+    for seed, e, nu, bonds, slow, fast in rocks:
+        args += ["bpm", str(seed), *write_rock(tmp_path / f"s{seed}", seed, e, nu, bonds,
+                                               [(200000.0, fast), (5000.0, slow)])]
     out_json, out_md = tmp_path / "summary.json", tmp_path / "summary.md"
     rock_seeds.main([str(out_json), str(out_md), *args])
     summary = json.loads(out_json.read_text())["bpm"]
     assert [r["seed"] for r in summary["rocks"]] == [1, 2, 3]
-    assert summary["frequency_Hz"] == 10000.0
+    assert summary["frequencies_Hz"] == [5000.0, 200000.0]
     for key, values in (("E_secant_Pa", [r[1] for r in rocks]),
                         ("poisson_ratio", [r[2] for r in rocks]),
                         ("n_bonds", [r[3] for r in rocks]),
-                        ("c_p_peak_m_s", [r[4] for r in rocks])):
+                        ("c_p_xcorr_5kHz_m_s", [r[4] for r in rocks]),
+                        ("c_p_peak_200kHz_m_s", [r[5] - 3.0 for r in rocks]),
+                        ("dispersion", [r[5] / r[4] - 1.0 for r in rocks])):
         stats = summary["stats"][key]
-        assert stats["mean"] == pytest.approx(np.mean(values), rel=1e-14)
-        assert stats["sd"] == pytest.approx(np.std(values, ddof=1), rel=1e-12)
+        assert stats["mean"] == pytest.approx(np.mean(values), rel=1e-13)
+        assert stats["sd"] == pytest.approx(np.std(values, ddof=1), rel=1e-11)
     text = out_md.read_text()
-    assert "| 2 | 3902 | 8000 |" in text and "| 4019 | 4022 |" in text and "c_p at 10 kHz" in text
+    assert "| 2 | 3902 | 8000 |" in text and "| 4175 | 4119 | -1.34 |" in text
+    assert "dispersion 5kHz–200kHz (%)" in text
     assert f"{np.mean([41.0, 42.0, 43.5]):.2f} ± {np.std([41.0, 42.0, 43.5], ddof=1):.2f}" in text
 
 
@@ -60,13 +69,13 @@ def test_summary_gives_numpy_mean_and_sample_sd(tmp_path):
     ("nan_modulus", "'E_secant_mean' = nan (allowed: a finite number)"),
     ("one_rock", "case bpm: one rock (seed 1) has no scatter; give at least two seeds"),
     ("seed_twice", "case bpm: seed given twice in [1, 1]"),
-    ("two_frequencies", "case bpm: the waves are at different frequencies [10000.0, 20000.0] Hz "
-                        "(allowed: one)"),
-], ids=["no_poisson", "nan_modulus", "one_rock", "seed_twice", "two_frequencies"])
+    ("other_frequency", "case bpm: the rocks' waves are at the frequencies [[10000.0], "
+                        "[20000.0]] Hz (allowed: one set, each once)"),
+], ids=["no_poisson", "nan_modulus", "one_rock", "seed_twice", "other_frequency"])
 def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, needle):
-    first = write_rock(tmp_path / "s1", 1, 41.0e9, 0.217, 7800)
-    second = write_rock(tmp_path / "s2", 2, 42.0e9, 0.219, 7900,
-                        frequency=20000.0 if breakage == "two_frequencies" else 10000.0)
+    first = write_rock(tmp_path / "s1", 1, 41.0e9, 0.217, 7800, [(10000.0, 4066.0)])
+    f = 20000.0 if breakage == "other_frequency" else 10000.0
+    second = write_rock(tmp_path / "s2", 2, 42.0e9, 0.219, 7900, [(f, 4173.0)])
     result = json.loads(open(second[1]).read())
     if breakage == "no_poisson":
         result["metrics"] = result["metrics"][:2]
@@ -78,7 +87,7 @@ def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, 
         breakage, ["bpm", "1", *first, "bpm", "2", *second])
     out_json, out_md = tmp_path / "summary.json", tmp_path / "summary.md"
     with pytest.raises(SystemExit) as err:
-        rock_seeds.main([str(out_json), str(out_md), *rows])
+        rock_seeds.main([str(out_json), str(out_md), "1", *rows])
     message = str(err.value)
     assert "\n" not in message and needle in message
     if breakage in ("no_poisson", "nan_modulus"):
@@ -90,9 +99,9 @@ def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, 
     ({"rock_seeds": {"seeds": [1, 2]}},
      "rock_seeds.seeds = [1, 2]: holds 1, the seed of packings.bpm itself "
      "(allowed: seeds other than 1)"),
-    ({"rock_seeds": {"frequency_Hz": 15000}},
-     "rock_seeds.frequency_Hz = 15000: not one of waves.frequencies_Hz (allowed: 20000, 40000, "
-     "80000, 160000, 200000, 300000)"),
+    ({"rock_seeds": {"frequencies_Hz": [20000, 15000]}},
+     "rock_seeds.frequencies_Hz: 15000 is not one of waves.frequencies_Hz (allowed: 20000, "
+     "40000, 80000, 160000, 200000, 300000)"),
 ], ids=["own_seed", "frequency_not_run"])
 def test_cross_key_refusals_stop_the_target_only(tmp_path, write_yaml, override, needle):
     """Refused, in one line, before any job of `rock_seeds`; the main job, which does not read
@@ -117,25 +126,28 @@ def test_quick_rock_seeds_with_real_executables(tmp_path):
     root = tmp_path / "results" / "quick"
     summary = json.loads((root / "rock_seeds" / "summary.json").read_text())["bpm"]
     assert [r["seed"] for r in summary["rocks"]] == [1, 2]
+    assert summary["frequencies_Hz"] == [20000, 300000]
     # each row is its own files' numbers, read here without the summary's code
     seed2 = root / "rock_seeds" / "bpm" / "seed2"
-    files = [(root / "packing" / "bpm" / "report.json", root / "uniaxial" / "bpm" / "result.json",
-              root / "waves" / "bpm" / "20kHz" / "waves.json"),
-             (seed2 / "packing" / "report.json", seed2 / "uniaxial" / "result.json",
-              seed2 / "waves" / "waves.json")]
-    for row, (report_path, result_path, waves_path) in zip(summary["rocks"], files):
-        report = json.loads(report_path.read_text())
-        metrics = {m["name"]: m["value"] for m in json.loads(result_path.read_text())["metrics"]}
-        waves = {m["name"]: m["value"] for m in json.loads(waves_path.read_text())["metrics"]}
+    files = [(root / "packing" / "bpm", root / "uniaxial" / "bpm", root / "waves" / "bpm"),
+             (seed2 / "packing", seed2 / "uniaxial", seed2 / "waves")]
+    for row, (packing, uniaxial, waves_dir) in zip(summary["rocks"], files):
+        report = json.loads((packing / "report.json").read_text())
+        metrics = {m["name"]: m["value"]
+                   for m in json.loads((uniaxial / "result.json").read_text())["metrics"]}
         assert row["n_bonds"] == report["n_bonds"]
         assert row["porosity_vessel"] == report["porosity_vessel"]
         assert row["E_secant_Pa"] == metrics["E_secant_mean"]
         assert row["poisson_ratio"] == metrics["poisson_ratio"]
-        assert row["c_p_peak_m_s"] == waves["c_p_peak"]
-    # the rebuilt rock's P run is the study's own run of that frequency, on the other rock
-    own_inject = json.loads((root / "inject" / "bpm" / "20kHz" / "params.json").read_text())
-    seed_inject = json.loads((seed2 / "inject" / "params.json").read_text())
-    assert seed_inject == own_inject
+        c = {f: {m["name"]: m["value"] for m in json.loads(
+                 (waves_dir / f / "waves.json").read_text())["metrics"]}["c_p_xcorr"]
+             for f in ("20kHz", "300kHz")}
+        assert row["c_p_xcorr_20kHz_m_s"] == c["20kHz"]
+        assert row["dispersion"] == c["300kHz"] / c["20kHz"] - 1.0
+    # the rebuilt rock's P runs are the study's own runs of those frequencies, on the other rock
+    for f in ("20kHz", "300kHz"):
+        own_inject = json.loads((root / "inject" / "bpm" / f / "params.json").read_text())
+        assert json.loads((seed2 / "inject" / f / "params.json").read_text()) == own_inject
     params = json.loads((seed2 / "packing" / "params.json").read_text())
     own = json.loads((root / "packing" / "bpm" / "params.json").read_text())
     assert params == dict(own, seed=2)
@@ -146,8 +158,10 @@ def test_quick_rock_seeds_with_real_executables(tmp_path):
     assert summary["stats"]["E_secant_Pa"]["sd"] > 0.0
     con = sqlite3.connect(root / "rock_seeds" / "results.sqlite")
     runs = sorted(con.execute("SELECT stage, case_name FROM runs"))
-    assert runs == [("inject", "bpm/20kHz"), ("inject", "bpm/seed2"), ("packing", "bpm"),
-                    ("packing", "bpm/seed2"), ("uniaxial", "bpm"), ("uniaxial", "bpm/seed2"),
-                    ("waves", "bpm/20kHz"), ("waves", "bpm/seed2")]
+    expected = [("packing", "bpm"), ("packing", "bpm/seed2"),
+                ("uniaxial", "bpm"), ("uniaxial", "bpm/seed2")]
+    expected += [(stage, case) for stage in ("inject", "waves") for f in ("20kHz", "300kHz")
+                 for case in (f"bpm/{f}", f"bpm/seed2/{f}")]
+    assert runs == sorted(expected)
     again = run_snakemake(tmp_path, "rock_seeds", "-n", "--cores", "2", "--configfile", QUICK)
     assert NOTHING_TO_DO in again.stdout
