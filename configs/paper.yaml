@@ -62,12 +62,10 @@ packings:
     c_s_guess_m_s: 2560.0
 
 # The rock's realization scatter, on request only: `pipeline/reproduce.sh paper rock_seeds`
-# rebuilds the BPM with each seed, tests it and measures its c_p at 5, 10 and 200 kHz (the
-# resolution study's lowest and highest frequencies give the dispersion), in about 2 min
-# (docs/genesis.md#realization-scatter).
+# rebuilds the BPM with each seed and gives it the uniaxial test and the resolution study's P
+# runs, in about 3 min (docs/genesis.md#realization-scatter).
 rock_seeds:
   seeds: [2, 3, 4, 5]
-  frequencies_Hz: [5000, 10000, 200000]
 
 # Uniaxial compression of the BPM (Sect. 2.3, Fig. 4).
 uniaxial:

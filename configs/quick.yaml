@@ -14,7 +14,6 @@ specimen:
 # The realization scatter (`snakemake rock_seeds`, the pipeline test): one more rock.
 rock_seeds:
   seeds: [2]
-  frequencies_Hz: [20000, 300000]
 
 # Three stresses of the paper's seven: the test shows E and nu are measured, not their value.
 uniaxial:

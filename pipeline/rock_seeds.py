@@ -2,20 +2,23 @@
 """The rock's realization scatter (docs/genesis.md#realization-scatter): the summary of
 `snakemake rock_seeds`, and the check of its config keys (made when the target is asked for).
 
-  rock_seeds.py OUT.json OUT.md N CASE SEED PACKING_REPORT UNIAXIAL_RESULT WAVES_1..WAVES_N [CASE ...]
+  rock_seeds.py OUT.json OUT.md LOSS_THRESHOLD N CASE SEED PACKING_REPORT UNIAXIAL_RESULT
+                WAVES_1..WAVES_N [CASE ...]
 
 Each group of 4 + N names one rock: the kind bpm packing's case, its seed, the packing report
 (report.json), its uniaxial result (result.json) and the waves (waves.json) of its P runs at the
-N frequencies of rock_seeds.frequencies_Hz. For every case the summary lists its rocks by seed
-with N, bonds, coordination, porosity, E, nu, c_p at each frequency and, with two frequencies
-or more, the dispersion c_p(f_max) / c_p(f_min) - 1 (cross-correlation speeds, as the resolution
-study's summary takes them), and the mean and sample standard deviation of each. It reads only
-those files, and writes both outputs through a temporary file, so a refusal leaves neither.
+resolution study's N frequencies. For every case the summary lists its rocks by seed with N,
+bonds, coordination, porosity, E, nu, c_p at each frequency and what the resolution study's
+summary makes of them (resolution_summary.py, the same functions): the mean c_p over the
+measurable frequencies, the dispersion and lambda/d at LOSS_THRESHOLD; and the mean and sample
+standard deviation of each. It reads only those files, and writes both outputs through a
+temporary file, so a refusal leaves neither.
 """
 import json
 import math
 import sys
 
+from resolution_summary import speed_and_loss_crossing
 from stage_runner import write_json_atomic, write_text_atomic
 
 # (key in the output, where it is read, name there, unit)
@@ -35,17 +38,11 @@ class SummaryError(Exception):
 
 
 def check_rock_seeds(config):
-    """The cross-key checks the schema cannot express: each seed rebuilds a rock other than the
-    study's own, so a seed equal to a kind bpm packing's own seed is refused, naming both; and
-    the own rock's waves come from the resolution study, so each of rock_seeds.frequencies_Hz
-    must be one of waves.frequencies_Hz. Made only when `rock_seeds` is asked for: the main job
-    does not read these keys, and a study of other frequencies or seeds runs."""
-    keys = config.get("rock_seeds", {})
-    seeds, study = keys.get("seeds", []), config["waves"]["frequencies_Hz"]
-    for f in keys.get("frequencies_Hz", []):
-        if f not in study:
-            raise ValueError(f"rock_seeds.frequencies_Hz: {f:g} is not one of waves.frequencies_Hz "
-                             f"(allowed: {', '.join(f'{x:g}' for x in study)})")
+    """The cross-key check the schema cannot express: each seed rebuilds a rock other than the
+    study's own, so a seed equal to a kind bpm packing's own seed is refused, naming both. Made
+    only when `rock_seeds` is asked for: the main job does not read the key, and a study whose
+    rock has another seed runs."""
+    seeds = config.get("rock_seeds", {}).get("seeds", [])
     for case, pack in config["packings"].items():
         if pack.get("kind") != "bpm" or not pack.get("enabled", True):
             continue
@@ -81,26 +78,35 @@ def label(frequency_Hz):
     return f"{frequency_Hz / 1000:g}kHz"
 
 
-def rock_row(case, seed, packing_path, uniaxial_path, waves_paths):
+def rock_row(case, seed, packing_path, uniaxial_path, waves_paths, threshold):
     """One rock's numbers; units: the keys' suffixes (m/s, Pa) or 1."""
     values = {"packing": (packing_path, load(packing_path)),
               "uniaxial": (uniaxial_path, metrics(load(uniaxial_path)))}
     row = {"case": case, "seed": seed}
     for key, where, name, _ in QUANTITIES:
         row[key] = read_number(*values[where], name)
-    speeds = []
+    runs = []
     for path in waves_paths:
         waves = load(path)
-        f = read_number(path, waves, "frequency_Hz")
-        speed = metrics(waves)
-        speeds.append((f, read_number(path, speed, "c_p_xcorr"), read_number(path, speed, "c_p_peak")))
-    speeds.sort()
-    row["frequencies_Hz"] = [f for f, _, _ in speeds]
-    for f, xcorr, peak in speeds:
-        row[f"c_p_xcorr_{label(f)}_m_s"] = xcorr
-        row[f"c_p_peak_{label(f)}_m_s"] = peak
-    if len(speeds) > 1:
-        row["dispersion"] = speeds[-1][1] / speeds[0][1] - 1.0
+        ratios = waves.get("amplitude_ratio")
+        if not isinstance(ratios, list) or not ratios:
+            raise SummaryError(f"{path}: 'amplitude_ratio' = {ratios!r} (allowed: a list of numbers)")
+        runs.append({"frequency_Hz": read_number(path, waves, "frequency_Hz"),
+                     "c_p_xcorr_m_s": read_number(path, waves, "speed_xcorr_m_s"),
+                     "c_p_peak_m_s": read_number(path, waves, "speed_peak_m_s"),
+                     "loss": 1.0 - read_number(path, {"last": ratios[-1]}, "last")})
+    radius = read_number(packing_path, values["packing"][1], "mean_radius_m")
+    speed_runs, c_p_mean, _, lod, status = speed_and_loss_crossing(runs, "c_p", radius, threshold)
+    row["frequencies_Hz"] = [r["frequency_Hz"] for r in runs]
+    for r in runs:
+        row[f"c_p_xcorr_{label(r['frequency_Hz'])}_m_s"] = r["c_p_xcorr_m_s"]
+    row["c_p_mean_m_s"] = c_p_mean
+    row["dispersion"] = speed_runs[-1]["c_p_xcorr_m_s"] / speed_runs[0]["c_p_xcorr_m_s"] - 1.0
+    row["dispersion_frequencies_Hz"] = [speed_runs[0]["frequency_Hz"], speed_runs[-1]["frequency_Hz"]]
+    if not math.isfinite(lod):
+        raise SummaryError(f"{case} seed {seed} ({packing_path}): lambda/d at the loss "
+                           f"{threshold:g} is not defined: {status}")
+    row["lambda_over_d_at_threshold"] = lod
     return row
 
 
@@ -111,7 +117,7 @@ def mean_sd(values):
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
 
 
-def summarize(rows):
+def summarize(rows, threshold):
     cases = {}
     for row in rows:
         cases.setdefault(row["case"], []).append(row)
@@ -128,37 +134,35 @@ def summarize(rows):
             raise SummaryError(f"case {case}: the rocks' waves are at the frequencies "
                                f"{[list(s) for s in sets]} Hz (allowed: one set, each once)")
         group.sort(key=lambda r: r["seed"])
-        numeric = [k for k in group[0] if k not in ("case", "seed", "frequencies_Hz")]
+        numeric = [k for k, v in group[0].items() if isinstance(v, (int, float)) and k != "seed"]
         stats = {}
         for key in numeric:
             mean, sd = mean_sd([r[key] for r in group])
             stats[key] = {"mean": mean, "sd": sd,
                           "sd_over_mean": sd / abs(mean) if mean else None}
-        out[case] = {"frequencies_Hz": list(sets[0]), "rocks": group, "stats": stats}
+        out[case] = {"frequencies_Hz": list(sets[0]), "loss_threshold": threshold, "rocks": group,
+                     "stats": stats}
     return out
 
 
-def columns(frequencies):
+def columns(threshold):
     """(header, key, scale, format) of the table."""
-    cols = [("N", "n_particles", 1, ".0f"), ("bonds", "n_bonds", 1, ".0f"),
+    return [("N", "n_particles", 1, ".0f"), ("bonds", "n_bonds", 1, ".0f"),
             ("coordination", "coordination_number", 1, ".3f"),
             ("porosity (vessel, %)", "porosity_vessel", 100, ".2f"),
-            ("E secant (GPa)", "E_secant_Pa", 1e-9, ".2f"), ("ν", "poisson_ratio", 1, ".4f")]
-    cols += [(f"c_p at {label(f)} (m/s)", f"c_p_xcorr_{label(f)}_m_s", 1, ".0f")
-             for f in frequencies]
-    if len(frequencies) > 1:
-        cols.append((f"dispersion {label(frequencies[0])}–{label(frequencies[-1])} (%)",
-                     "dispersion", 100, "+.2f"))
-    return cols
+            ("E secant (GPa)", "E_secant_Pa", 1e-9, ".2f"), ("ν", "poisson_ratio", 1, ".4f"),
+            ("c_p mean (m/s)", "c_p_mean_m_s", 1, ".0f"), ("dispersion (%)", "dispersion", 100, "+.2f"),
+            (f"λ/d at {100 * threshold:g} % loss", "lambda_over_d_at_threshold", 1, ".1f")]
 
 
 def markdown(summary):
     lines = ["# The rock's realization scatter", "",
              "Each kind bpm packing rebuilt with other seeds and given the study's uniaxial test "
-             "and P runs (docs/genesis.md#realization-scatter). c_p: cross-correlation speed "
-             "between the speed sections; sd: the sample standard deviation.", ""]
+             "and P runs (docs/genesis.md#realization-scatter). c_p mean, dispersion and λ/d as "
+             "the resolution study's summary defines them (resolution_summary.py); sd: the sample "
+             "standard deviation.", ""]
     for case, s in summary.items():
-        cols = columns(s["frequencies_Hz"])
+        cols = columns(s["loss_threshold"])
         lines += [f"## {case}", "", "| seed | " + " | ".join(c[0] for c in cols) + " |",
                   "|---" * (len(cols) + 1) + "|"]
         for r in s["rocks"]:
@@ -176,19 +180,20 @@ def markdown(summary):
 
 def main(argv):
     try:
-        n_waves = int(argv[2])
+        threshold, n_waves = float(argv[2]), int(argv[3])
         group = 4 + n_waves
-        if n_waves < 1 or len(argv) < 3 + group or (len(argv) - 3) % group:
+        if n_waves < 1 or len(argv) < 4 + group or (len(argv) - 4) % group:
             raise ValueError
     except (IndexError, ValueError):
         sys.exit(__doc__)
-    out_json, out_md, rest = argv[0], argv[1], argv[3:]
+    out_json, out_md, rest = argv[0], argv[1], argv[4:]
     try:
         rows = []
         for k in range(0, len(rest), group):
             case, seed, packing_path, uniaxial_path, *waves_paths = rest[k:k + group]
-            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, waves_paths))
-        summary = summarize(rows)
+            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, waves_paths,
+                                 threshold))
+        summary = summarize(rows, threshold)
     except SummaryError as err:
         sys.exit(f"rock_seeds: {err}")
     write_json_atomic(out_json, summary)

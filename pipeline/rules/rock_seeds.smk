@@ -1,13 +1,12 @@
 # The rock's realization scatter (docs/genesis.md#realization-scatter), on request only:
 # `pipeline/reproduce.sh paper rock_seeds`, not in all. Every kind bpm packing is built again
 # with each seed of rock_seeds.seeds, all its other keys as they are, and given the study's
-# uniaxial test and the resolution study's P runs at rock_seeds.frequencies_Hz; the summary
-# sets these rocks beside the study's own. Included after resolution.smk and rock.smk.
+# uniaxial test and the resolution study's P runs at all its frequencies; the summary sets these
+# rocks beside the study's own. Included after resolution.smk and rock.smk.
 import rock_seeds
 SEEDS_DIR = f"{RESULTS}/rock_seeds"
 ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
-SEED_FREQS = sorted(config["rock_seeds"]["frequencies_Hz"])
-SEED_FREQ_LABELS = [study_params.frequency_label(f) for f in SEED_FREQS]
+SEED_FREQ_LABELS = FREQS  # the resolution study's, as its directories name them
 
 
 def seed_rock_files(name):
@@ -19,9 +18,9 @@ def seed_rock_files(name):
 
 
 def seed_summary_args():
-    """N, then CASE SEED PACKING_REPORT UNIAXIAL_RESULT and N WAVES for the study's own rocks and
-    the rebuilt ones (pipeline/rock_seeds.py)."""
-    args = [str(len(SEED_FREQS))]
+    """LOSS_THRESHOLD N, then CASE SEED PACKING_REPORT UNIAXIAL_RESULT and N WAVES for the
+    study's own rocks and the rebuilt ones (pipeline/rock_seeds.py)."""
+    args = [str(config["resolution"]["loss_threshold"]), str(len(SEED_FREQ_LABELS))]
     for case in ROCK_CASES:
         args += [case, str(config["packings"][case].get("seed", 1)), *own_rock_files(case)]
         for seed in ROCK_SEEDS:
@@ -195,10 +194,9 @@ rule rock_seeds_summary:
 
 
 def checked_rock_seeds(wildcards):
-    """The target's outputs, once its keys pass the cross-key checks (a seed that is a packing's
-    own, a frequency the resolution study does not run: one line naming the key). An input
-    function, so the check is made only when the target is asked for. With no kind bpm
-    packing enabled there is no rock to rebuild: nothing to do."""
+    """The target's outputs, once its seeds pass the cross-key check (a seed that is a packing's
+    own: one line naming the key). An input function, so the check is made only when the target
+    is asked for. With no kind bpm packing enabled there is no rock to rebuild: nothing to do."""
     rock_seeds.check_rock_seeds(config)
     return [f"{SEEDS_DIR}/summary.md", f"{SEEDS_DIR}/results.sqlite"] if ROCK_CASES else []
 

@@ -308,7 +308,7 @@ properties:
       The rock's realization scatter, on request only (`snakemake rock_seeds`;
       pipeline/rules/rock_seeds.smk, docs/genesis.md#realization-scatter): every kind bpm
       packing is built again with each of these seeds, its other keys unchanged, and given the
-      uniaxial test of `uniaxial` and the resolution study's P runs at `frequencies_Hz`.
+      uniaxial test of `uniaxial` and the resolution study's P runs (waves.frequencies_Hz).
     type: object
     additionalProperties: false
     default: {}
@@ -326,21 +326,6 @@ properties:
           minimum: 0
           maximum: 9007199254740992
         default: [2, 3, 4, 5]
-      frequencies_Hz:
-        description: >
-          Centre frequencies of the P runs each rebuilt rock gets (the resolution study's runs:
-          c_p between the speed sections, and with two or more the dispersion between the
-          lowest and the highest); each one of waves.frequencies_Hz, whose runs of the study's
-          own rock are its row.
-        unit: Hz
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          type: number
-          exclusiveMinimum: 0
-          maximum: 1.0e+7
-        default: [10000]
 
   uniaxial:
     description: >
