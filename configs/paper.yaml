@@ -63,7 +63,7 @@ packings:
 
 # The rock's realization scatter, on request only: `pipeline/reproduce.sh paper rock_seeds`
 # rebuilds the BPM with each seed and gives it the uniaxial test and the resolution study's P
-# runs, in about 3 min (docs/genesis.md#realization-scatter).
+# runs, in about 2.5 min (docs/genesis.md#realization-scatter).
 rock_seeds:
   seeds: [2, 3, 4, 5]
 
