@@ -4,6 +4,7 @@
 # uniaxial test and the resolution study's P runs at all its frequencies; the summary sets these
 # rocks beside the study's own. Included after resolution.smk and rock.smk.
 import rock_seeds
+
 SEEDS_DIR = f"{RESULTS}/rock_seeds"
 ROCK_SEEDS = [str(s) for s in config["rock_seeds"]["seeds"]]
 SEED_FREQ_LABELS = FREQS  # the resolution study's, as its directories name them
@@ -175,6 +176,8 @@ rule rock_seeds_database:
 rule rock_seeds_summary:
     input:
         script=os.path.join(REPO, "pipeline/rock_seeds.py"),
+        # the modules it imports: a change to one writes the summary again
+        modules=[os.path.join(REPO, f"pipeline/{m}.py") for m in ("resolution_summary", "stage_runner")],
         own=[f for c in ROCK_CASES for f in own_rock_files(c)],
         reports=seed_rock_files("packing/report.json"),
         results=seed_rock_files("uniaxial/result.json"),
