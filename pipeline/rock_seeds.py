@@ -3,23 +3,24 @@
 `snakemake rock_seeds`, and the check of its config keys (made when the target is asked for).
 
   rock_seeds.py OUT.json OUT.md LOSS_THRESHOLD N CASE SEED PACKING_REPORT UNIAXIAL_RESULT
-                WAVES_1..WAVES_N [CASE ...]
+                INJECT_1..INJECT_N WAVES_1..WAVES_N [CASE ...]
 
-Each group of 4 + N names one rock: the kind bpm packing's case, its seed, the packing report
-(report.json), its uniaxial result (result.json) and the waves (waves.json) of its P runs at the
-resolution study's N frequencies. For every case the summary lists its rocks by seed with N,
-bonds, coordination, porosity, E, nu, c_p at each frequency and what the resolution study's
-summary makes of them (resolution_summary.py, the same functions): the mean c_p over the
-measurable frequencies, the dispersion and lambda/d at LOSS_THRESHOLD; and the mean and sample
-standard deviation of each. It reads only those files, and writes both outputs through a
+Each group of 4 + 2 N names one rock: the kind bpm packing's case, its seed, the packing report
+(report.json), its uniaxial result (result.json), and the inject parameters (params.json) and
+waves (waves.json) of its P runs at the resolution study's N frequencies. For every case the
+summary lists its rocks by seed with N, bonds, coordination, porosity, E, nu, c_p at each
+frequency and what the resolution study's summary makes of the runs (resolution_summary.summarise
+itself): the mean c_p over the measurable frequencies, the dispersion and lambda/d at
+LOSS_THRESHOLD; and the mean and sample standard deviation of each. It reads only those files, and writes both outputs through a
 temporary file, so a refusal leaves neither.
 """
 import json
 import math
 import sys
 
-from resolution_summary import speed_and_loss_crossing
+from resolution_summary import summarise
 from stage_runner import write_json_atomic, write_text_atomic
+from study_params import frequency_label
 
 # (key in the output, where it is read, name there, unit)
 QUANTITIES = [
@@ -74,39 +75,33 @@ def metrics(data):
     return {m.get("name"): m.get("value") for m in data.get("metrics", [])}
 
 
-def label(frequency_Hz):
-    return f"{frequency_Hz / 1000:g}kHz"
-
-
-def rock_row(case, seed, packing_path, uniaxial_path, waves_paths, threshold):
+def rock_row(case, seed, packing_path, uniaxial_path, inject_paths, waves_paths, threshold):
     """One rock's numbers; units: the keys' suffixes (m/s, Pa) or 1."""
-    values = {"packing": (packing_path, load(packing_path)),
+    report = load(packing_path)
+    values = {"packing": (packing_path, report),
               "uniaxial": (uniaxial_path, metrics(load(uniaxial_path)))}
     row = {"case": case, "seed": seed}
     for key, where, name, _ in QUANTITIES:
         row[key] = read_number(*values[where], name)
-    runs = []
-    for path in waves_paths:
-        waves = load(path)
-        ratios = waves.get("amplitude_ratio")
-        if not isinstance(ratios, list) or not ratios:
-            raise SummaryError(f"{path}: 'amplitude_ratio' = {ratios!r} (allowed: a list of numbers)")
-        runs.append({"frequency_Hz": read_number(path, waves, "frequency_Hz"),
-                     "c_p_xcorr_m_s": read_number(path, waves, "speed_xcorr_m_s"),
-                     "c_p_peak_m_s": read_number(path, waves, "speed_peak_m_s"),
-                     "loss": 1.0 - read_number(path, {"last": ratios[-1]}, "last")})
-    radius = read_number(packing_path, values["packing"][1], "mean_radius_m")
-    speed_runs, c_p_mean, _, lod, status = speed_and_loss_crossing(runs, "c_p", radius, threshold)
-    row["frequencies_Hz"] = [r["frequency_Hz"] for r in runs]
-    for r in runs:
-        row[f"c_p_xcorr_{label(r['frequency_Hz'])}_m_s"] = r["c_p_xcorr_m_s"]
-    row["c_p_mean_m_s"] = c_p_mean
-    row["dispersion"] = speed_runs[-1]["c_p_xcorr_m_s"] / speed_runs[0]["c_p_xcorr_m_s"] - 1.0
-    row["dispersion_frequencies_Hz"] = [speed_runs[0]["frequency_Hz"], speed_runs[-1]["frequency_Hz"]]
-    if not math.isfinite(lod):
-        raise SummaryError(f"{case} seed {seed} ({packing_path}): lambda/d at the loss "
-                           f"{threshold:g} is not defined: {status}")
-    row["lambda_over_d_at_threshold"] = lod
+    try:
+        waves = summarise({"case": case, "kind": "bpm", "loss_threshold": threshold}, report,
+                          [load(p) for p in inject_paths], [load(p) for p in waves_paths])
+    except (KeyError, IndexError, TypeError, ValueError, ZeroDivisionError) as err:
+        raise SummaryError(f"{case} seed {seed}: its P runs cannot be summarised "
+                           f"({type(err).__name__} {err}; {waves_paths[0]} ...)")
+    row["frequencies_Hz"] = [r["frequency_Hz"] for r in waves["runs"]]
+    for r in waves["runs"]:
+        f = frequency_label(r["frequency_Hz"])
+        row[f"c_p_xcorr_{f}_m_s"] = read_number(f"{case} seed {seed}, waves at {f}", r,
+                                                "c_p_xcorr_m_s")
+    row["dispersion_frequencies_Hz"] = waves["dispersion_frequencies_Hz"]
+    for key in ("c_p_mean_m_s", "dispersion", "lambda_over_d_at_threshold"):
+        value = waves[key]
+        if value is None or not math.isfinite(value):
+            why = waves["lambda_over_d_status"] if key.startswith("lambda") else "not a number"
+            raise SummaryError(f"{case} seed {seed} ({waves_paths[0]} ...): {key} at the loss "
+                               f"{threshold:g} is not defined: {why}")
+        row[key] = value
     return row
 
 
@@ -181,7 +176,7 @@ def markdown(summary):
 def main(argv):
     try:
         threshold, n_waves = float(argv[2]), int(argv[3])
-        group = 4 + n_waves
+        group = 4 + 2 * n_waves
         if n_waves < 1 or len(argv) < 4 + group or (len(argv) - 4) % group:
             raise ValueError
     except (IndexError, ValueError):
@@ -190,9 +185,9 @@ def main(argv):
     try:
         rows = []
         for k in range(0, len(rest), group):
-            case, seed, packing_path, uniaxial_path, *waves_paths = rest[k:k + group]
-            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, waves_paths,
-                                 threshold))
+            case, seed, packing_path, uniaxial_path, *runs = rest[k:k + group]
+            rows.append(rock_row(case, int(seed), packing_path, uniaxial_path, runs[:n_waves],
+                                 runs[n_waves:], threshold))
         summary = summarize(rows, threshold)
     except SummaryError as err:
         sys.exit(f"rock_seeds: {err}")

@@ -19,21 +19,23 @@ def seed_rock_files(name):
 
 
 def seed_summary_args():
-    """LOSS_THRESHOLD N, then CASE SEED PACKING_REPORT UNIAXIAL_RESULT and N WAVES for the
-    study's own rocks and the rebuilt ones (pipeline/rock_seeds.py)."""
+    """LOSS_THRESHOLD N, then CASE SEED PACKING_REPORT UNIAXIAL_RESULT, N INJECT params and N
+    WAVES for the study's own rocks and the rebuilt ones (pipeline/rock_seeds.py)."""
     args = [str(config["resolution"]["loss_threshold"]), str(len(SEED_FREQ_LABELS))]
     for case in ROCK_CASES:
         args += [case, str(config["packings"][case].get("seed", 1)), *own_rock_files(case)]
         for seed in ROCK_SEEDS:
             base = f"{SEEDS_DIR}/{case}/seed{seed}"
             args += [case, seed, f"{base}/packing/report.json", f"{base}/uniaxial/result.json",
+                     *[f"{base}/inject/{label}/params.json" for label in SEED_FREQ_LABELS],
                      *[f"{base}/waves/{label}/waves.json" for label in SEED_FREQ_LABELS]]
     return args
 
 
 def own_rock_files(case):
-    """The study's own rock: its packing report, uniaxial result and resolution-study waves."""
+    """The study's own rock: its packing report, uniaxial result and resolution-study runs."""
     return [f"{RESULTS}/packing/{case}/report.json", f"{RESULTS}/uniaxial/{case}/result.json",
+            *[f"{RESULTS}/inject/{case}/{label}/params.json" for label in SEED_FREQ_LABELS],
             *[f"{RESULTS}/waves/{case}/{label}/waves.json" for label in SEED_FREQ_LABELS]]
 
 
@@ -177,10 +179,12 @@ rule rock_seeds_summary:
     input:
         script=os.path.join(REPO, "pipeline/rock_seeds.py"),
         # the modules it imports: a change to one writes the summary again
-        modules=[os.path.join(REPO, f"pipeline/{m}.py") for m in ("resolution_summary", "stage_runner")],
+        modules=[os.path.join(REPO, f"pipeline/{m}.py")
+                 for m in ("resolution_summary", "stage_runner", "study_params")],
         own=[f for c in ROCK_CASES for f in own_rock_files(c)],
         reports=seed_rock_files("packing/report.json"),
         results=seed_rock_files("uniaxial/result.json"),
+        injects=seed_rock_files("inject/{freq}/params.json"),
         waves=seed_rock_files("waves/{freq}/waves.json"),
     output:
         json=f"{SEEDS_DIR}/summary.json",

@@ -25,7 +25,8 @@ RADIUS = 6.4e-4  # m, the packings' mean radius here
 
 
 def write_rock(folder, seed, e, nu, bonds, runs):
-    """A packing report, a uniaxial result and one waves.json per (frequency, c_p xcorr, loss)."""
+    """A packing report, a uniaxial result, and inject parameters and waves per (frequency,
+    c_p xcorr, loss), with the keys the summaries read."""
     folder.mkdir(parents=True)
     report = {"kind": "bpm", "n_particles": 3900 + seed, "n_bonds": bonds,
               "coordination_number": 2.0 * bonds / (3900 + seed),
@@ -35,14 +36,17 @@ def write_rock(folder, seed, e, nu, bonds, runs):
                           {"name": "poisson_ratio", "value": nu, "unit": "1"}]}
     (folder / "report.json").write_text(json.dumps(report))
     (folder / "result.json").write_text(json.dumps(result))
-    paths = [str(folder / "report.json"), str(folder / "result.json")]
+    injects, waves_paths = [], []
     for f, c_p, loss in runs:
+        inject = {"frequency_Hz": f, "absorb_cp_m_s": 4100.0}
         waves = {"frequency_Hz": f, "speed_xcorr_m_s": c_p, "speed_peak_m_s": c_p - 3.0,
-                 "amplitude_ratio": [1.0, 0.99, 1.0 - loss]}
-        path = folder / f"waves_{f:g}.json"
-        path.write_text(json.dumps(waves))
-        paths.append(str(path))
-    return paths
+                 "amplitude_ratio": [1.0, 0.99, 1.0 - loss], "peak_amplitude_m_s": [1.0, 0.99, 1.0 - loss],
+                 "sections_m": [0.0, 0.1, 0.2], "segment_speeds_m_s": [c_p, c_p]}
+        for kind, data, paths in (("inject", inject, injects), ("waves", waves, waves_paths)):
+            path = folder / f"{kind}_{f:g}.json"
+            path.write_text(json.dumps(data))
+            paths.append(str(path))
+    return [str(folder / "report.json"), str(folder / "result.json"), *injects, *waves_paths]
 
 
 def crossing(c_mean, frequencies, losses, threshold):
@@ -95,7 +99,10 @@ def test_summary_gives_numpy_mean_and_sample_sd(tmp_path):
     ("other_frequency", "case bpm: the rocks' waves are at the frequencies [[10000.0, 20000.0], "
                         "[10000.0, 40000.0]] Hz (allowed: one set, each once)"),
     ("no_crossing", "bpm seed 2 ("),
-], ids=["no_poisson", "nan_modulus", "one_rock", "seed_twice", "other_frequency", "no_crossing"])
+    ("waves_key_missing", "bpm seed 2: its P runs cannot be summarised (KeyError 'speed_xcorr_m_s'; "),
+    ("nan_speed", "bpm seed 2, waves at 20kHz: 'c_p_xcorr_m_s' = nan (allowed: a finite number)"),
+], ids=["no_poisson", "nan_modulus", "one_rock", "seed_twice", "other_frequency", "no_crossing",
+        "waves_key_missing", "nan_speed"])
 def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, needle):
     first = write_rock(tmp_path / "s1", 1, 41.0e9, 0.217, 7800,
                        [(10000.0, 4066.0, 0.01), (20000.0, 4050.0, 0.2)])
@@ -109,6 +116,12 @@ def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, 
     if breakage == "nan_modulus":
         result["metrics"][0]["value"] = float("nan")
     open(second[1], "w").write(json.dumps(result))
+    waves = json.loads(open(second[-1]).read())  # the highest frequency's
+    if breakage == "waves_key_missing":
+        del waves["speed_xcorr_m_s"]
+    if breakage == "nan_speed":
+        waves["speed_xcorr_m_s"] = waves["speed_peak_m_s"] = float("nan")
+    open(second[-1], "w").write(json.dumps(waves))
     rows = {"one_rock": ["bpm", "1", *first],
             "seed_twice": ["bpm", "1", *first, "bpm", "1", *second]}.get(
         breakage, ["bpm", "1", *first, "bpm", "2", *second])
@@ -120,7 +133,8 @@ def test_summary_refuses_naming_the_file_and_writes_nothing(tmp_path, breakage, 
     if breakage in ("no_poisson", "nan_modulus"):
         assert message.startswith(f"rock_seeds: {second[1]}: ")
     if breakage == "no_crossing":
-        assert "lambda/d at the loss 0.05 is not defined: below threshold at every wavelength" in message
+        assert ("lambda_over_d_at_threshold at the loss 0.05 is not defined: below threshold at "
+                "every wavelength") in message
     assert not out_json.exists() and not out_md.exists()
 
 
