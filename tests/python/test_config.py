@@ -1,5 +1,6 @@
 """Config validation: bad keys, types and ranges are rejected with the key named."""
 import copy
+import pathlib
 
 import pytest
 import yaml
@@ -31,11 +32,27 @@ def test_paper_and_quick_configs_are_valid():
     validate(quick, SCHEMA)
 
 
+def resolved(node, folder):
+    """node with its `$ref` (a section file beside the one that names it) read in; the keys
+    written beside the `$ref` (its default) are kept. Returns the node and its folder."""
+    if "$ref" not in node:
+        return node, folder
+    target = folder / node["$ref"]
+    section = yaml.safe_load(target.read_text())
+    assert "$schema" not in section, f"{target.name} has a $schema key (config.schema.yaml's note)"
+    merged = {**section, **{k: v for k, v in node.items() if k != "$ref"}}
+    return merged, target.parent
+
+
 def test_schema_documents_every_key():
     schema = yaml.safe_load(open(SCHEMA))
+    seen = []
 
-    def walk(node, path):
+    def walk(node, path, folder):
+        node, folder = resolved(node, folder)
         for key, sub in node.get("properties", {}).items():
+            sub, sub_folder = resolved(sub, folder)
+            seen.append(key)
             where = f"{path}.{key}".lstrip(".")
             assert "description" in sub, f"{where} has no description"
             # a key may go without a default only if the schema says why
@@ -46,10 +63,50 @@ def test_schema_documents_every_key():
                 assert "maximum" in sub, f"{where} has no upper bound"
             if sub.get("type") == "object":
                 assert sub.get("additionalProperties") is False, f"{where} accepts any key"
-            walk(sub, where)
+            walk(sub, where, sub_folder)
         for sub in node.get("patternProperties", {}).values():
-            walk(sub, path + ".<case>")
-    walk(schema, "")
+            walk(sub, path + ".<case>", folder)
+    walk(schema, "", pathlib.Path(SCHEMA).parent)
+    # the walk reached the section files: keys of the joint's cut, compression and transition
+    assert {"friction", "stress_max_Pa", "mass_scale_start", "seeds"} <= set(seen)
+
+
+def reachable_defaults(node, folder, path, inherited, file):
+    """(path, value, file) of every key the validator fills in on an empty study: a key with a
+    default, below parents that all have one; file: the schema file that defines the key.
+    inherited: the nearest parent default that names the key wins, as the validator fills the
+    parent first."""
+    if "$ref" in node:
+        file = node["$ref"]
+    node, folder = resolved(node, folder)
+    for key, sub in node.get("properties", {}).items():
+        sub_file = sub.get("$ref", file)
+        sub, sub_folder = resolved(sub, folder)
+        if "default" not in sub:
+            continue
+        value = inherited[key] if isinstance(inherited, dict) and key in inherited else sub["default"]
+        yield path + (key,), value, file
+        if isinstance(value, dict):
+            yield from reachable_defaults(sub, sub_folder, path + (key,), value, sub_file)
+
+
+def test_every_default_reaches_the_config():
+    config = {"name": "paper"}
+    validate(config, SCHEMA)
+    schema = yaml.safe_load(open(SCHEMA))
+    files = set()
+    for path, value, file in reachable_defaults(schema, pathlib.Path(SCHEMA).parent, (), None,
+                                                "config.schema.yaml"):
+        got = config
+        for key in path:
+            assert key in got, f"{'.'.join(path)}: its default was not filled in"
+            got = got[key]
+        if not isinstance(value, dict):
+            assert got == value, f"{'.'.join(path)}: {got!r}, default {value!r}"
+            files.add(file)
+    # every section file but packings (its cases are patternProperties) filled in its own keys
+    sections = {p.name for p in pathlib.Path(SCHEMA).parent.glob("*.schema.yaml")}
+    assert files == sections - {"packings.schema.yaml"}
 
 
 def test_defaults_fill_missing_keys():
