@@ -15,3 +15,9 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_executable(fuzz_readers ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
 target_link_libraries(fuzz_readers PRIVATE bpm)
 add_test(NAME fuzz_readers_smoke COMMAND fuzz_readers 500 7)
+
+# No allocation in the step loop: its own executable, because it replaces
+# the global operator new to count the calls.
+add_executable(alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_step_allocations.cpp)
+target_link_libraries(alloc_tests PRIVATE bpm GTest::gtest_main)
+gtest_discover_tests(alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -109,15 +109,12 @@ static double overlap_of(const Model& m, std::size_t k) {
   return p.radius[m.contacts.i[k]] + p.radius[m.contacts.j[k]] - std::hypot(b.dx, b.dy);
 }
 
-// Per-ball sums of translational (kn+ks) and rotational (ks r^2) stiffness
-// over the contacts that carry force now.
-struct StiffnessSums {
-  std::vector<double> translation, rotation;
-};
-
-static StiffnessSums stiffness_sums(const Model& m) {
+// The sums of StiffnessSums (model.hpp) over the contacts that carry force
+// now, into s, whose storage is reused.
+static void stiffness_sums(const Model& m, StiffnessSums& s) {
   const auto& p = m.particles;
-  StiffnessSums s{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
+  s.translation.assign(p.size(), 0.0);
+  s.rotation.assign(p.size(), 0.0);
   const auto& c = m.contacts;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto i = c.i[k], j = c.j[k];
@@ -132,11 +129,11 @@ static StiffnessSums stiffness_sums(const Model& m) {
     s.rotation[i] += b.rotation;
     s.rotation[j] += b.rotation;
   }
-  return s;
 }
 
 double critical_timestep(const Model& m) {
-  const auto s = stiffness_sums(m);
+  StiffnessSums s;
+  stiffness_sums(m, s);
   const auto& p = m.particles;
   double dt = kInf;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -149,7 +146,12 @@ double critical_timestep(const Model& m) {
 }
 
 void scale_densities(Model& m, double dt) {
-  const auto s = stiffness_sums(m);
+  StiffnessSums s;
+  scale_densities(m, dt, s);
+}
+
+void scale_densities(Model& m, double dt, StiffnessSums& s) {
+  stiffness_sums(m, s);
   auto& p = m.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (s.translation[i] <= 0.0) continue;  // a free ball keeps its own inertia

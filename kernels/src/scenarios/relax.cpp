@@ -12,12 +12,12 @@ namespace {
 // ball may gain 50 % more contact stiffness before the next rescaling. A ball
 // without contacts would keep its physical mass, and the first contact it
 // made would blow it away at dt = 1; it gets the mass of one rock contact.
-void scale_for_static(Model& m, double dt) {
+void scale_for_static(Model& m, double dt, StiffnessSums& scratch) {
   const double margin = 1.25 * dt;
   auto& p = m.particles;
   // scale_densities leaves a ball without contacts alone: mark them first
   std::fill(p.inv_mass.begin(), p.inv_mass.end(), -1.0);
-  scale_densities(m, margin);
+  scale_densities(m, margin, scratch);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.inv_mass[i] >= 0.0) continue;  // scaled already
     const auto b = law_stiffness(m.laws.at(0), p.radius[i]);
@@ -86,7 +86,8 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
   const double dt = s.dt();  // the step the masses are scaled for
   const bool fire = r.solver == StaticSolver::kFire;
   s.set_damping(fire ? r.fire.local_damping : r.damping);
-  scale_for_static(s.model(), dt);
+  StiffnessSums scratch;  // kept for the rescaling in the loop
+  scale_for_static(s.model(), dt, scratch);
   std::optional<Fire> steer;
   if (fire) steer.emplace(s, r.fire);
   if (r.predicted) apply_prediction(s, *r.predicted);
@@ -110,7 +111,7 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
       out.converged = true;
       break;
     }
-    scale_for_static(s.model(), dt);  // new contacts add stiffness
+    scale_for_static(s.model(), dt, scratch);  // new contacts add stiffness
   }
   if (!out.converged) out.ratio = ratio_of(s, r);
   s.measure_forces(true);  // as before the loop: later steps of the caller's are summed

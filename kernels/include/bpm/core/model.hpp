@@ -88,4 +88,15 @@ double spring_energy(const Model& m);
 // inertia that make `dt` its critical timestep, m_i = dt^2 * sum_c (kn+ks).
 void scale_densities(Model& m, double dt);
 
+// Per-ball sums of translational (kn+ks, N/m) and rotational (ks r^2 plus
+// the law's own, N*m/rad) stiffness over the contacts that carry force, the
+// sums both functions above use. A static run rescales its densities every
+// few hundred steps: it keeps one of these and passes it to the overload
+// below, which reuses its storage (no allocation in the step loop,
+// docs/step_loop.md#allocations).
+struct StiffnessSums {
+  std::vector<double> translation, rotation;
+};
+void scale_densities(Model& m, double dt, StiffnessSums& scratch);
+
 }  // namespace bpm
