@@ -203,9 +203,10 @@ json closure_report(const std::vector<CompressionPoint>& joint,
       if (std::abs(stress[k] - s) < std::abs(stress[best] - s)) best = k;
     return best;
   };
+  auto in_range = [&](double s) { return s >= stress.front() * 0.999 && s <= stress.back() * 1.001; };
   std::vector<std::size_t> reported;  // one metric per schedule point, and only in range
   for (double s : {1e6, 5e6, 17.5e6, 25e6, 80e6, 120e6}) {
-    if (s < stress.front() * 0.999 || s > stress.back() * 1.001) continue;
+    if (!in_range(s)) continue;
     const auto k = at(s);
     if (std::find(reported.begin(), reported.end(), k) != reported.end()) continue;
     reported.push_back(k);
@@ -215,8 +216,11 @@ json closure_report(const std::vector<CompressionPoint>& joint,
     metrics.push_back({{"name", "joint_contacts_" + tag},
                        {"value", joint[k].joint_contacts}, {"unit", "1"}});
   }
-  const double rise = stiffness[at(1e6)] > 0.0 ? stiffness[at(120e6)] / stiffness[at(1e6)] : 0.0;
-  metrics.push_back({{"name", "stiffness_rise_1_120MPa"}, {"value", rise}, {"unit", "1"}});
+  // Named for its two stresses: a schedule that does not reach both has no such rise (a
+  // nearest point would pass another ratio off under this name), nor does a zero stiffness.
+  if (in_range(1e6) && in_range(120e6) && stiffness[at(1e6)] > 0.0)
+    metrics.push_back({{"name", "stiffness_rise_1_120MPa"},
+                       {"value", stiffness[at(120e6)] / stiffness[at(1e6)]}, {"unit", "1"}});
   metrics.push_back({{"name", "closure_max"}, {"value", closure.back()}, {"unit", "m"}});
   metrics.push_back({{"name", "closure_gauge_max"}, {"value", gauge.back()}, {"unit", "m"}});
   metrics.push_back({{"name", "compression_points"}, {"value", n}, {"unit", "1"}});
