@@ -9,7 +9,7 @@ Definitions (also in the JSON output):
                 has been scattered away (the BPM at short wavelengths) the correlation locks
                 on the coda and the two disagree; such a frequency keeps its loss but gives
                 no speed;
-  c_p_mean    = mean of c_p(f) over the measurable frequencies;
+  c_p_mean    = mean of c_p(f) over the measurable frequencies (none: the summary stops);
   dispersion  = c_p(f_max) / c_p(f_min) - 1, over the lowest and highest measurable f;
   loss(f)     = 1 - peak amplitude at the last section / peak at the reference section;
   d           = 2 x mean radius (packing report), lambda = c_p_mean / f;
@@ -60,7 +60,13 @@ def speed_and_loss_crossing(runs, wave, mean_radius_m, threshold):
     runs.sort(key=lambda r: r["frequency_Hz"])
     for r in runs:
         r["speed_measurable"] = measurable(r[f"{wave}_xcorr_m_s"], r[f"{wave}_peak_m_s"])
-    speed_runs = [r for r in runs if r["speed_measurable"]] or runs
+    speed_runs = [r for r in runs if r["speed_measurable"]]
+    if not speed_runs:  # a mean of speeds that are not speeds would pass for one
+        frequencies = ", ".join(f"{r['frequency_Hz']:g}" for r in runs)
+        raise ValueError(
+            f"no frequency gives a {wave} speed: at every one of {frequencies} Hz the "
+            f"cross-correlation and the peak arrival speeds differ by more than "
+            f"{SPEED_AGREEMENT:.0%}, so there is no mean speed, dispersion or lambda/d to report")
     speeds = [r[f"{wave}_xcorr_m_s"] for r in speed_runs]
     mean = sum(speeds) / len(speeds)
     d = 2.0 * mean_radius_m

@@ -231,9 +231,12 @@ def main(argv=None):
             parser.error("summary needs --params")
         if len(args.inject) != len(args.waves):
             parser.error("--inject and --waves need one file per frequency each")
-        summary = summarise(read_json(args.params), read_json(args.report),
-                            [read_json(p) for p in args.inject],
-                            [read_json(p) for p in args.waves])
+        try:
+            summary = summarise(read_json(args.params), read_json(args.report),
+                                [read_json(p) for p in args.inject],
+                                [read_json(p) for p in args.waves])
+        except ValueError as refused:  # one line, naming the summary it would have written
+            sys.exit(f"{args.out}: {refused}")
         write_json_atomic(args.out, summary)
     else:
         tables(args.results, args.out_dir)

@@ -56,6 +56,33 @@ def test_threshold_crossing_not_bracketed_is_nan(loss, status):
     assert math.isnan(value) and why == status
 
 
+def test_summary_without_a_measurable_speed_is_refused_in_one_line(tmp_path):
+    """Both frequencies' correlation and peak speeds disagree by more than 5 %: the summary
+    job stops with one line naming the file it would have written, and writes nothing."""
+    files = {"params": {"case": "x", "kind": "bpm", "loss_threshold": 0.05},
+             "report": {"mean_radius_m": 0.001}}
+    for k, f in enumerate((1e4, 2e4)):
+        files[f"inject{k}"] = {"frequency_Hz": f, "absorb_cp_m_s": 4000.0}
+        files[f"waves{k}"] = {"speed_xcorr_m_s": 3000.0, "speed_peak_m_s": 4000.0,
+                              "sections_m": [0.0, 0.1], "segment_speeds_m_s": [3000.0],
+                              "peak_amplitude_m_s": [1.0, 0.9], "amplitude_ratio": [1.0, 0.9]}
+    for name, content in files.items():
+        (tmp_path / f"{name}.json").write_text(json.dumps(content))
+    out = tmp_path / "summary.json"
+    p = lambda name: str(tmp_path / f"{name}.json")  # noqa: E731
+    result = subprocess.run(
+        ["/usr/bin/python3", str(REPO / "pipeline" / "resolution_tables.py"), "--params",
+         p("params"), "summary", "--report", p("report"), "--inject", p("inject0"), p("inject1"),
+         "--waves", p("waves0"), p("waves1"), "--out", str(out)],
+        capture_output=True, text=True)
+    assert result.returncode == 1
+    assert result.stderr == (f"{out}: no frequency gives a c_p speed: at every one of 10000, "
+                             "20000 Hz the cross-correlation and the peak arrival speeds differ "
+                             "by more than 5%, so there is no mean speed, dispersion or lambda/d "
+                             "to report\n")
+    assert not out.exists()
+
+
 def test_summary_of_a_synthetic_packing():
     sections = [0.0, 0.1, 0.2]
     injects, waves = [], []

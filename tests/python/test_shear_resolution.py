@@ -55,3 +55,14 @@ def test_a_frequency_whose_two_arrivals_disagree_gives_no_speed():
                         waves, 0.05)
     assert s["c_s_mean_m_s"] == pytest.approx(3695.0)
     assert [r["speed_measurable"] for r in s["runs"]] == [True, True, False]
+
+
+def test_no_measurable_frequency_stops_the_summary():
+    """Every frequency's two arrival speeds disagree: there is no speed to average, and the
+    summary says so instead of averaging the correlation's lock on the coda."""
+    injects, waves = inputs([0.01, 0.03], xcorr=[2000.0, 2100.0])
+    for w in waves:
+        w["speed_peak_m_s"] = 3600.0
+    with pytest.raises(ValueError, match=r"no frequency gives a c_s speed: .*5000, 20000 Hz"):
+        summarise_shear("hex", {"mean_radius_m": RADIUS, "c_s_analytic_m_s": C_S}, injects,
+                        waves, 0.05)
