@@ -1,6 +1,8 @@
 #include "bpm/scenarios/relax.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <optional>
 
 #include "bpm/core/progress.hpp"
@@ -28,10 +30,19 @@ void scale_for_static(Model& m, double dt, StiffnessSums& scratch) {
 }
 
 // The equilibrium measure of the settings (see RelaxSettings::reference_force).
-double ratio_of(const Stepper& s, const RelaxSettings& r) {
-  if (r.reference_force <= 0.0) return s.mean_force_ratio();
-  const double scale = std::min(s.mean_contact_force(), r.reference_force);
-  return scale > 0.0 ? s.mean_unbalanced_force() / scale : 0.0;
+// Forces that are not finite stop the stage: every comparison with a NaN is
+// false, so a NaN would otherwise read as a ratio of 0, equilibrium. An
+// unbalanced force with no contact force to scale it is no equilibrium either.
+double ratio_of(const Stepper& s, const RelaxSettings& r, long step) {
+  const double unbalanced = s.mean_unbalanced_force(), contact = s.mean_contact_force();
+  if (!std::isfinite(unbalanced) || !std::isfinite(contact))
+    throw SimulationError("static relaxation, step " + std::to_string(step) +
+                          ": the forces are not finite (mean unbalanced " +
+                          std::to_string(unbalanced) + " N, mean contact " +
+                          std::to_string(contact) + " N); the run is unstable");
+  const double scale = r.reference_force <= 0.0 ? contact : std::min(contact, r.reference_force);
+  if (scale > 0.0) return unbalanced / scale;
+  return unbalanced > 0.0 ? kInf : 0.0;
 }
 
 // Moves every ball by d and gives it the velocity of that move over the next
@@ -106,14 +117,14 @@ RelaxResult relax(Stepper& s, const RelaxSettings& r, const std::string& label) 
     ++out.steps;
     progress.update(out.steps);
     if (out.steps < r.min_steps || out.steps % r.check_every != 0) continue;
-    out.ratio = ratio_of(s, r);
+    out.ratio = ratio_of(s, r, out.steps);
     if (out.ratio < r.ratio) {
       out.converged = true;
       break;
     }
     scale_for_static(s.model(), dt, scratch);  // new contacts add stiffness
   }
-  if (!out.converged) out.ratio = ratio_of(s, r);
+  if (!out.converged) out.ratio = ratio_of(s, r, out.steps);
   s.measure_forces(true);  // as before the loop: later steps of the caller's are summed
   s.set_dt(dt);
   return out;
