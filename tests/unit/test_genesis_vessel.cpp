@@ -18,6 +18,8 @@
 #include <random>
 #include <vector>
 
+#include "bpm/build/genesis.hpp"
+#include "bpm/core/stepper.hpp"
 #include "genesis_vessel.hpp"
 
 namespace {
@@ -106,4 +108,25 @@ TEST(GenesisVessel, GrowingDisksFeelEveryTouchingPair) {
 
 TEST(GenesisVessel, DisksGrowingInPlaceFeelEveryTouchingPair) {
   EXPECT_GT(grow_and_compare(true), 100u);
+}
+
+// Steps 2 of the genesis (genesis_stages.cpp) install the isotropic stress
+// that the rock is bonded at. One that runs out of steps with the stress
+// outside its 10 % band would bond another rock: both methods stop instead.
+// 50 steps of at most 1e-4 each cannot take a loose packing to 100 MPa.
+namespace bpm::detail {
+double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alpha, long max_cycles,
+                                GenesisLog& log);
+double scale_radii_to_stress(Vessel& v, double sigma0, double tol, double alpha, long max_cycles,
+                             GenesisLog& log);
+}  // namespace bpm::detail
+
+TEST(GenesisVessel, AStressStageThatRunsOutOfStepsStops) {
+  bpm::GenesisLog log;
+  auto servo = random_disks();
+  EXPECT_THROW(bpm::detail::install_isotropic_stress(servo, 1e8, 1e-3, 0.7, 50, log),
+               bpm::SimulationError);
+  auto scaled = random_disks();
+  EXPECT_THROW(bpm::detail::scale_radii_to_stress(scaled, 1e8, 1e-3, 0.7, 50, log),
+               bpm::SimulationError);
 }

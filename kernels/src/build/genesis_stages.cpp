@@ -58,6 +58,13 @@ double install_isotropic_stress(Vessel& v, double sigma0, double tol, double alp
     v.stretch(1.0 + std::clamp(0.5 * (sx - sigma0) / modulus, -1e-4, 1e-4),
               1.0 + std::clamp(0.5 * (sy - sigma0) / modulus, -1e-4, 1e-4));
   }
+  // as in scale_radii_to_stress: a rock bonded at some other stress would be a different rock
+  if (k == max_cycles)
+    throw SimulationError("genesis: the wall servo did not reach the isotropic stress in " +
+                          std::to_string(max_cycles) + " steps (contact stresses xx " +
+                          std::to_string(v.contact_stress_xx()) + " Pa and yy " +
+                          std::to_string(v.contact_stress_yy()) + " Pa, wanted " +
+                          std::to_string(sigma0) + " Pa within 10 % each)");
   const double area_factor = v.width * v.height / area0;
   log.steps.push_back({{"stage", "isotropic_stress"}, {"cycles", k + 1},
                        {"vessel_width_m", v.width}, {"vessel_height_m", v.height},
