@@ -25,10 +25,17 @@ import numpy as np
 
 # the record reader, shared with the other analyses of probe records
 from bpm_traces import load_traces, probes  # noqa: F401
+from stage_runner import write_text_atomic
 
 
-def window(t, centre, period):
-    return (t > centre - 0.9 * period) & (t < centre + 0.9 * period)
+def window(t, centre, period, what):
+    """The samples within 0.9 periods of centre; a window the record does not hold in full
+    would give a share of part of the wave, or 0 / 0: refused, naming it."""
+    start, end = centre - 0.9 * period, centre + 0.9 * period
+    if start < t[0] or end > t[-1]:
+        raise ValueError(f"the {what} window, {start:.6g} to {end:.6g} s, is not inside the record "
+                         f"({t[0]:.6g} to {t[-1]:.6g} s): lengthen the run's duration_s")
+    return (t > start) & (t < end)
 
 
 def budget(joint_path, intact_path, c_p, frequency):
@@ -40,13 +47,13 @@ def budget(joint_path, intact_path, c_p, frequency):
     t_in = t[np.argmax(np.abs(probes(mj, dj, 0, "vy").mean(0)))]
     parts = {}
     # transmitted: the joint's record over the intact one at the same section and time
-    w = window(t, t_in + (h[2] - h[0]) / c_p, period)
+    w = window(t, t_in + (h[2] - h[0]) / c_p, period, "transmitted")
     incident = (probes(mi, di, 2, "vy")[:, w] ** 2).mean(0).sum()
     parts["transmitted"] = split(probes(mj, dj, 2, "vy")[:, w], probes(mj, dj, 2, "vx")[:, w],
                                  incident)
     # reflected: joint minus intact below the joint, over the intact incident there
-    w_r = window(t, t_in + (2 * h_joint - h[0] - h[1]) / c_p, period)
-    w_i = window(t, t_in + (h[1] - h[0]) / c_p, period)
+    w_r = window(t, t_in + (2 * h_joint - h[0] - h[1]) / c_p, period, "reflected")
+    w_i = window(t, t_in + (h[1] - h[0]) / c_p, period, "incident")
     incident = (probes(mi, di, 1, "vy")[:, w_i] ** 2).mean(0).sum()
     vy = probes(mj, dj, 1, "vy") - probes(mi, di, 1, "vy")
     vx = probes(mj, dj, 1, "vx") - probes(mi, di, 1, "vx")
@@ -75,13 +82,15 @@ def main(argv=None):
         run = os.path.join(a.joint_dir, "inject", label)
         with open(os.path.join(run, "params.json")) as handle:
             p = json.load(handle)
-        b = budget(os.path.join(run, "traces.bin"), os.path.join(run, "reference.bin"),
-                   p["absorb_cp_m_s"], p["frequency_Hz"])
+        try:
+            b = budget(os.path.join(run, "traces.bin"), os.path.join(run, "reference.bin"),
+                       p["absorb_cp_m_s"], p["frequency_Hz"])
+        except ValueError as e:
+            raise ValueError(f"{run}: {e}") from e
         rows.append({"stress_Pa": p["stress_Pa"], "label": label, **b})
-    tmp = a.out + ".tmp"
-    with open(tmp, "w") as handle:
-        json.dump({"rows": rows, "definition": __doc__}, handle, indent=1)
-    os.replace(tmp, a.out)
+    # allow_nan=False: a share that is not a number stops the job instead of writing "NaN"
+    write_text_atomic(a.out, json.dumps({"rows": rows, "definition": __doc__}, indent=1,
+                                        allow_nan=False))
 
 
 if __name__ == "__main__":

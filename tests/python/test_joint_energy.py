@@ -76,3 +76,15 @@ def test_refuses_a_file_that_is_not_a_trace(tmp_path):
     (tmp_path / "x.bin").write_bytes(b"NOTTRACE" + bytes(60))
     with pytest.raises(ValueError, match="not a version-1 BPMTRACE"):
         joint_energy.load_traces(tmp_path / "x.bin")
+
+
+def test_a_record_that_ends_inside_a_window_is_refused(tmp_path):
+    """The transmitted pulse peaks at the top section at 0.30 ms and its window closes 0.9
+    periods later, at 0.36 ms: a 0.3 ms record holds only part of it (or none, 0 / 0)."""
+    n = 3000
+    t = np.arange(n) * DT
+    intact, joint = records(t, 0.8, 0.6)
+    write(tmp_path / "i.bin", intact, n)
+    write(tmp_path / "j.bin", joint, n)
+    with pytest.raises(ValueError, match=r"the transmitted window, .* is not inside the record"):
+        joint_energy.budget(tmp_path / "j.bin", tmp_path / "i.bin", C_P, F)
