@@ -9,7 +9,7 @@ Definitions (also in the JSON output):
                 has been scattered away (the BPM at short wavelengths) the correlation locks
                 on the coda and the two disagree; such a frequency keeps its loss but gives
                 no speed;
-  c_p_mean    = mean of c_p(f) over the measurable frequencies (none: the summary stops);
+  c_p_mean    = mean of c_p(f) over the measurable frequencies;
   dispersion  = c_p(f_max) / c_p(f_min) - 1, over the lowest and highest measurable f;
   loss(f)     = 1 - peak amplitude at the last section / peak at the reference section;
   d           = 2 x mean radius (packing report), lambda = c_p_mean / f;
