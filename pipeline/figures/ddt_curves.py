@@ -20,6 +20,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png, write_text_atomic  # noqa: E402
+
 
 def standard(x):
     """(|T|, |R|) at x = wZ/K."""
@@ -70,13 +72,13 @@ def main():
     ax.set_title("Displacement discontinuity theory, normal incidence")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="center left")
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
     if args.numbers:
-        with open(args.numbers, "w") as handle:
-            json.dump({"omega_Z_over_K": xs, "T": [t for t, _ in std], "R": [r for _, r in std],
-                       "T_literal_eq1": [t for t, _ in lit], "R_literal_eq1": [r for _, r in lit],
-                       "metrics": [{"name": "crossover_omega_Z_over_K", "value": 2.0,
-                                    "unit": "1"}]}, handle)
+        # json.dumps with json.dump's defaults: the same bytes as before, now written atomically
+        numbers = {"omega_Z_over_K": xs, "T": [t for t, _ in std], "R": [r for _, r in std],
+                   "T_literal_eq1": [t for t, _ in lit], "R_literal_eq1": [r for _, r in lit],
+                   "metrics": [{"name": "crossover_omega_Z_over_K", "value": 2.0, "unit": "1"}]}
+        write_text_atomic(args.numbers, json.dumps(numbers))
 
 
 if __name__ == "__main__":

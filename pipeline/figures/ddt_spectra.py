@@ -13,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def model(which, omega, K, Z):
     x = omega * Z / (2 * K)
@@ -42,5 +44,5 @@ def main(which, title):
     ax.set_ylabel(f"|{which}| / |I|")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=130)
+    save_png(fig, a.out, dpi=130)
 

@@ -5,6 +5,7 @@ From compress mode joint's result.json: the lower and upper wall profiles (the t
 lower face's balls and the bottom of the upper face's, along x) and the aperture between them.
 """
 from joint_compress_data import parse  # sets the Agg backend first
+from figure_output import save_png
 
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -24,7 +25,7 @@ def main():
                  f"{joint['aperture_mean_m'] * 1e3:.2f} mm")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    save_png(fig, out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ wall balls in a joint contact in compression (circles) and those past the harden
 (filled), one row per stress.
 """
 from joint_compress_data import parse  # sets the Agg backend first
+from figure_output import save_png
 
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -30,7 +31,7 @@ def main():
     axes[-1, 0].set_xlabel("x (mm)")
     axes[0, 0].set_title("joint contacts: open circles in compression, filled past d_radius r_min")
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    save_png(fig, out, dpi=150)
 
 
 if __name__ == "__main__":

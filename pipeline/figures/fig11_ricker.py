@@ -19,6 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def injected_wavelet(results_dir):
     paths = sorted(glob.glob(os.path.join(results_dir, "inject", "*", "*", "params.json")))
@@ -72,7 +74,7 @@ def main():
     axes[2].legend(fontsize=8)
     for ax in axes:
         ax.grid(True, alpha=0.3)
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
 
 
 if __name__ == "__main__":

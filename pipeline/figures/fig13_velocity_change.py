@@ -8,6 +8,7 @@ import argparse
 
 import matplotlib.pyplot as plt
 
+from figure_output import save_png
 from resolution_data import label, load_summaries
 
 
@@ -34,7 +35,7 @@ def main():
     ax.set_title("Relative change of the mid-model P-wave velocity")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ import argparse
 import matplotlib.pyplot as plt
 import numpy as np
 
+from figure_output import save_png
 from resolution_data import label, load_summaries
 
 
@@ -37,7 +38,7 @@ def main():
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=6, ncol=2)
     axes[0][0].set_ylabel("peak amplitude / peak at reference section")
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
 
 
 if __name__ == "__main__":

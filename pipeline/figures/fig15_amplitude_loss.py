@@ -10,6 +10,7 @@ import argparse
 
 import matplotlib.pyplot as plt
 
+from figure_output import save_png
 from resolution_data import label, load_summaries
 
 
@@ -42,7 +43,7 @@ def main():
     ax.set_title("Relative peak-amplitude loss against particles per wavelength")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
 
 
 if __name__ == "__main__":

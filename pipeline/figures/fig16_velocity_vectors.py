@@ -14,6 +14,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -42,7 +44,7 @@ def main():
             ax.set_xlabel("x (mm)")
             ax.set_ylabel("y (mm)")
     fig.tight_layout()
-    fig.savefig(a.out, dpi=130)
+    save_png(fig, a.out, dpi=130)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -33,7 +35,7 @@ def main():
     axes[0].set_ylabel("vy (mm/s)")
     axes[2].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=130)
+    save_png(fig, a.out, dpi=130)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,8 @@ import meshio  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def contact_segments(mesh):
     """(segments, normal forces in N) of the contacts in compression."""
@@ -53,7 +55,7 @@ def draw(mesh, out, window, title):
     ax.set_title(title, fontsize=9)
     fig.colorbar(lines, ax=ax, label="normal force (kN)", shrink=0.8)
     fig.tight_layout()
-    fig.savefig(out)
+    save_png(fig, out)
 
 
 def main(argv):

@@ -12,11 +12,12 @@ import json
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")  # no display on CI machines
+
+from figure_output import save_png  # noqa: E402
 
 
 def refuse(message):
@@ -92,19 +93,5 @@ def plain_ticks(axis, values=None):
 
 
 def save(fig, out, dpi=150):
-    """Write the PNG to a temp file beside `out`, then rename: a failed or interrupted run
-    never leaves a half-written figure that looks finished."""
-    folder = os.path.dirname(os.path.abspath(out))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".png")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            fig.savefig(handle, format="png", dpi=dpi)
-        mask = os.umask(0)  # mkstemp's 0600 would hide the figure from the others
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """The figure as a PNG at `dpi`, written atomically (figure_output.save_png)."""
+    save_png(fig, out, dpi=dpi)

@@ -16,6 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 COLOURS = {"bottom": "tab:blue", "top": "tab:red", "left": "tab:green", "right": "tab:orange"}
 
 
@@ -67,7 +69,7 @@ def main():
         ax.set_xlabel("x (m)")
     axes[0].set_ylabel("y (m)")
     fig.tight_layout()
-    fig.savefig(args.out, dpi=200)
+    save_png(fig, args.out, dpi=200)
 
 
 if __name__ == "__main__":

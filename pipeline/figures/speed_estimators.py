@@ -20,6 +20,8 @@ matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 STYLES = ["o-", "s--", "^-", "v-", "D--", "x-"]
 SPAN = 0.05  # the y axis holds estimates within this fraction of the panel's median
 
@@ -106,7 +108,7 @@ def plot(packings, out_path):
         ax.set_xlabel("Ricker central frequency (kHz)")
     for ax in axes[:, 0]:
         ax.set_ylabel("$c_p$ between the speed sections (m/s)")
-    fig.savefig(out_path, dpi=150, metadata={"Software": None})
+    save_png(fig, out_path, dpi=150, metadata={"Software": None})
 
 
 def main():

@@ -15,6 +15,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
@@ -48,7 +50,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=150)
+    save_png(fig, args.out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -17,6 +17,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_output import save_png  # noqa: E402
+
 
 def load(db_path):
     """Return {packing: {"f": [...], "c_p_peak": [...], "c_p_xcorr": [...], "analytic": c}}."""
@@ -75,7 +77,7 @@ def plot(data, out_path):
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     for axis in (ax, dev):
         axis.grid(True, alpha=0.3)
-    fig.savefig(out_path, dpi=150)
+    save_png(fig, out_path, dpi=150)
 
 
 def main():
