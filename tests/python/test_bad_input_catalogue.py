@@ -29,6 +29,18 @@ PAPER = yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
 HEXA = {"kind": "hexagonal", "ks_over_kn": 1.0, "rho_ball_kg_m3": 2977.0}
 
 
+def top_row_critical_timestep(packing, top_row_springs):
+    """The wave runs' critical step of a lattice of the paper config, by hand: its top row's
+    balls run at half mass with top_row_springs springs each (hexagonal 4, rectangular 3: the
+    rows below and beside), the stiffest per unit mass, dt = sqrt((m / 2) / (n (kn + ks)))
+    with m = rho pi r^2 per metre. The second row lies below the 1 mm strip (rows are
+    sqrt(3) r and 2 r apart), so it keeps its mass."""
+    spec, pack = PAPER["specimen"], PAPER["packings"][packing]
+    mass = pack["rho_ball_kg_m3"] * math.pi * spec["radius_m"] ** 2
+    kn = spec["kn_N_per_m"]
+    return math.sqrt(0.5 * mass / (top_row_springs * kn * (1.0 + pack["ks_over_kn"])))
+
+
 def setting(dotted, value):
     """A change to the paper config: `dotted` set to value."""
     def change(config):
@@ -107,10 +119,10 @@ CONFIG_CASES = [
     # a step the wave jobs would refuse, refused before they are scheduled (timestep_check.py)
     ("dt_above_lattice_critical", setting("waves.dt_s", 7e-8),
      ["waves.dt_s = 7e-08 s exceeds the critical wave timestep of packings.hexa_kn_ks "
-      "(hexagonal)", "(allowed range (0, 6.45699e-08] s)"]),
+      "(hexagonal)", f"(allowed range (0, {top_row_critical_timestep('hexa_kn_ks', 4):g}] s)"]),
     ("dt_above_verification_critical", lattices_off_and_dt(1.2e-7),
      ["waves.dt_s = 1.2e-07 s exceeds the critical wave timestep of the verification columns",
-      "(allowed range (0, 1.13313e-07] s)"]),
+      f"(allowed range (0, {top_row_critical_timestep('rectangular', 3):g}] s)"]),
 ]
 
 

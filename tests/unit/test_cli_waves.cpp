@@ -1,5 +1,8 @@
 // Bad input to dynamic-inject and extract-waves: one line naming the field,
 // its value and the allowed range, exit code 2, and no output file.
+#include <cmath>
+
+#include "bpm/core/state.hpp"
 #include "cli_test_helpers.hpp"
 
 using namespace cli_test;
@@ -80,10 +83,14 @@ TEST_F(CliBadInput, InjectTimestepAboveCritical) {
   const std::regex re("critical timestep ([0-9.eE+-]+) s");
   ASSERT_TRUE(std::regex_search(r.err, m, re)) << r.err;
   const double dt_crit = std::stod(m[1]);
-  // the paper's lattices have dt_crit ~ 1e-7 s (kn 62 GN/m, r 0.665 mm): the
-  // printed number is the right order, 1e-6 s is refused
-  EXPECT_GT(dt_crit, 1e-8);
-  EXPECT_LT(dt_crit, 1e-6);
+  // By hand: the stiffest ball per unit mass is one of the top row, at half
+  // mass (the absorbing strip) with 4 springs (2 below, 2 beside), so
+  // dt_crit = sqrt((m / 2) / (4 (kn + ks))), m = rho pi r^2 per metre; the
+  // second row lies below the 1 mm strip (sqrt(3) r = 1.15 mm). The message
+  // prints 6 significant digits.
+  const double r_ball = 0.000665, mass = 2977.0 * bpm::kPi * r_ball * r_ball;
+  const double by_hand = std::sqrt(0.5 * mass / (4.0 * (6.2e10 + 6.2e10)));
+  EXPECT_NEAR(dt_crit / by_hand, 1.0, 1e-5) << "printed " << dt_crit << " s";
   j["dt_s"] = 0.99 * dt_crit;
   input("w.json", j);
   const auto ok = run("dynamic-inject",

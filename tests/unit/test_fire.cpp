@@ -82,6 +82,7 @@ TEST(Fire, GivesTheElasticConstantsOfLocalDamping) {
   const double nu_f = fire["nu_mean"].get<double>(), nu_d = damped["nu_mean"].get<double>();
   std::printf("E %.6g / %.6g Pa, nu %.6f / %.6f (FIRE / local damping), steps %d / %d\n", e_f,
               e_d, nu_f, nu_d, fire["total_steps"].get<int>(), damped["total_steps"].get<int>());
+  ASSERT_EQ(fire["curve"].size(), 3u);  // one row per stress, each checked below
   for (const auto& row : fire["curve"]) EXPECT_TRUE(row["converged"].get<bool>());
   // The two equilibria differ by the residual of a ratio of 1e-5, which
   // moves the boundaries by ~1e-5 of the strain per relaxation length; 0.5 %

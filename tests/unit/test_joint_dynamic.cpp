@@ -44,6 +44,7 @@ bpm::Model compressed_joint() {
 struct Runs {
   bpm::JointInjectResult joint, reference;
   double joint_height;
+  std::string settled_state;  // the joint run's state as its transition left it
 };
 
 // One genesis and both runs, shared by the tests (genesis dominates the cost).
@@ -58,7 +59,10 @@ const Runs& runs() {
     Runs out;
     out.joint_height = bpm::joint_line_height(rock);
     const auto probes = bpm::joint_probe_positions(rock, p);
-    out.joint = bpm::run_joint_inject(rock, p, probes, {}, {10e-6}, false);
+    static const io_test::TempDir dir;  // lives as long as the runs
+    out.settled_state = dir / "settled.bin";
+    out.joint = bpm::run_joint_inject(rock, p, probes, {}, {10e-6}, false,
+                                      {false, out.settled_state});
     std::vector<double> heights;
     for (const auto& s : out.joint.traces.meta["sections"]) heights.push_back(s["probe_height_m"]);
     out.reference = bpm::run_joint_inject(intact, p, probes, heights, {}, false);
@@ -71,12 +75,17 @@ const Runs& runs() {
 
 TEST(JointDynamic, TransitionLeavesTheModelQuiet) {
   const auto& r = runs();
-  for (const auto* t : {&r.joint.transition, &r.reference.transition}) {
-    // the transition's own criterion (quiet_fraction 0.01 of the pulse amplitude)
-    EXPECT_LT(t->rms_velocity, 0.01 * 8.8e-3) << "RMS velocity before injection";
-    EXPECT_GE(t->rounds, 1);
-    EXPECT_EQ(t->rms_history.back(), t->rms_velocity);
-  }
+  // The state the injection starts from, read back from the file the run
+  // wrote: its RMS ball speed, summed here, is the one the transition
+  // reported, and below 1 % of the pulse amplitude (quiet_fraction).
+  const auto settled = bpm::load_state(r.settled_state);
+  const auto& q = settled.particles;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) sum += q.vx[i] * q.vx[i] + q.vy[i] * q.vy[i];
+  const double rms = std::sqrt(sum / static_cast<double>(q.size()));
+  EXPECT_NEAR(rms, r.joint.transition.rms_velocity, 1e-12 * rms);
+  EXPECT_LT(rms, 0.01 * 8.8e-3) << "RMS ball speed before the injection";
+  EXPECT_GT(rms, 0.0);  // the real masses at dt: never exactly at rest
   // Same balls (ids); the jointed specimen's upper half has sunk by the closure of
   // the cut band's aperture (a fraction of a ball), so positions differ by that.
   // the sinking is the cut band's aperture, under a ball diameter (1.0-1.66 mm)

@@ -88,6 +88,7 @@ TEST(Uniaxial, UnconvergedIncrementStopsOrMarksTheMetrics) {
   auto m2 = small_specimen();
   const auto r = bpm::run_uniaxial(m2, p);
   EXPECT_EQ(r["unconverged_increments"].get<int>(), 3);
+  ASSERT_FALSE(r["metrics"].empty());  // else the loop below checks nothing
   for (const auto& metric : r["metrics"]) {
     EXPECT_TRUE(metric["unconverged"].get<bool>());
     EXPECT_NE(metric["unit"].get<std::string>().find("(unconverged)"), std::string::npos);
