@@ -6,6 +6,7 @@
 #include <eigen3/Eigen/Dense>
 #include <eigen3/unsupported/Eigen/LevenbergMarquardt>
 
+#include "bpm/analysis/fit_status.hpp"
 #include "bpm/analysis/joint_waves.hpp"
 #include "bpm/core/state.hpp"
 #include "bpm/core/stepper.hpp"
@@ -136,7 +137,9 @@ Fit fit_stiffness(const std::vector<double>& omega, const std::vector<double>& r
   lm.setFtol(1e-14);
   Eigen::VectorXd p(1);
   p(0) = std::log(f.K_linearised);
-  lm.minimize(p);
+  require_fit_converged(lm.minimize(p), static_cast<long>(lm.nfev()),
+                        std::string("DDT fit of K_") +
+                            (which == Coefficient::kTransmission ? "T" : "R"));
   f.iterations = static_cast<int>(lm.iterations());
   f.K = std::exp(p(0));
   f.K_literal_eq1 = literal_eq1_stiffness(f.K);

@@ -8,6 +8,7 @@
 #include <eigen3/unsupported/Eigen/LevenbergMarquardt>
 
 #include "bpm/scenarios/joint_compress.hpp"
+#include "bpm/analysis/fit_status.hpp"
 
 namespace bpm {
 
@@ -77,7 +78,8 @@ BandisFit fit_bandis(const std::vector<double>& stress, const std::vector<double
   lm.setFtol(1e-14);
   Eigen::VectorXd p(2);
   p << std::log(std::max(chord, 1.0)), std::log(1.2 * std::max(span, 1e-12));
-  lm.minimize(p);
+  require_fit_converged(lm.minimize(p), static_cast<long>(lm.nfev()),
+                        "Bandis fit of the closure");
   BandisFit f;
   f.iterations = static_cast<int>(lm.iterations());
   f.K_ni = std::exp(p(0));
