@@ -1,4 +1,8 @@
 // Artefact formats: BPMSTATE and BPMTRACE round trips.
+#include <limits>
+#include <string>
+
+#include "bpm/core/stepper.hpp"
 #include "io_test_helpers.hpp"
 
 using namespace io_test;
@@ -90,5 +94,33 @@ TEST(TraceFile, ChannelsOfDifferentLengthAreNotWritten) {
   auto t = rich_traces();
   t.data[1].pop_back();
   EXPECT_THROW(bpm::save_traces(dir / "a.trace", t), std::logic_error);
+  EXPECT_TRUE(dir.listing().empty());
+}
+
+// No wrong number with exit 0: a run whose values went bad (a NaN velocity in
+// its last steps, before the next health check) is not saved; the writer
+// refuses with the file, the item, the field and the value, and writes nothing.
+TEST(TraceFile, ASampleThatIsNotFiniteIsNotWritten) {
+  TempDir dir;
+  auto t = rich_traces();
+  t.data[1].back() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    bpm::save_traces(dir / "a.trace", t);
+    FAIL() << "a NaN sample was written";
+  } catch (const bpm::SimulationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("not writing '" + dir / "a.trace" + "'"), std::string::npos) << m;
+    EXPECT_NE(m.find("channel '" + t.names[1] + "' sample " + std::to_string(t.samples() - 1)),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("allowed a finite number"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(dir.listing().empty());
+}
+
+TEST(StateFile, APositionThatIsNotFiniteIsNotWritten) {
+  TempDir dir;
+  auto m = rich_model();
+  m.particles.x[2] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(bpm::save_state(dir / "a.state", m), bpm::SimulationError);
   EXPECT_TRUE(dir.listing().empty());
 }

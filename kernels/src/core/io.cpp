@@ -167,6 +167,7 @@ void save_state(const std::string& path, const Model& m) {
   // only periodic models carry the period and the images: other files keep their bytes
   if (m.periodic_x.on())
     meta["periodic_x"] = {{"x0_m", m.periodic_x.x0}, {"width_m", m.periodic_x.width}};
+  check_state_values(path, m, ValueCheck::kWriting);
   const auto& p = m.particles;
   const auto& c = m.contacts;
   Writer w;
@@ -242,6 +243,7 @@ const std::vector<double>& Traces::channel(const std::string& name) const {
 }
 
 void save_traces(const std::string& path, const Traces& t) {
+  check_trace_values(path, t, ValueCheck::kWriting);
   const json meta = {{"names", t.names}, {"t0_s", t.t0}, {"dt_s", t.dt}, {"meta", t.meta}};
   Writer w;
   w.text(meta.dump());

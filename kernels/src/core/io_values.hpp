@@ -9,10 +9,17 @@
 
 namespace bpm {
 
-// Throw InputError naming the file, the field, the item, the value and the
-// allowed range.
-void check_state_values(const std::string& path, const Model& m);
-void check_trace_values(const std::string& path, const Traces& t);
+// Throw naming the file, the field, the item, the value and the allowed
+// range: InputError when reading (the file is corrupt), SimulationError when
+// writing (the run gave a value no file may hold; save_state and save_traces
+// check before they write, so a NaN is never saved with exit 0). A writer
+// checks the values a run integrates: positions, velocities, contact
+// histories and trace samples.
+enum class ValueCheck { kReading, kWriting };
+void check_state_values(const std::string& path, const Model& m,
+                        ValueCheck mode = ValueCheck::kReading);
+void check_trace_values(const std::string& path, const Traces& t,
+                        ValueCheck mode = ValueCheck::kReading);
 
 // Header counts that the payload cannot hold (each count times the bytes of
 // one item) are refused before any array is sized by them.
