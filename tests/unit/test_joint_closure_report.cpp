@@ -90,4 +90,37 @@ TEST(JointClosureReport, TheRiseNeedsBothOfItsStresses) {
   EXPECT_FALSE(metric(report_of(5e6, 120e6, 10), "stiffness_rise_1_120MPa").has_value());
 }
 
+// A probe of the joint (gauge steps of the jointed and the intact block under
+// +-delta). K_inc = 2 delta / (joint's step - intact's); the joint's extra
+// step here is `extra` (m).
+ProbePoint probe(double stress, double intact_step, double extra) {
+  ProbePoint p;
+  p.stress = stress;
+  p.delta = 2e5;
+  p.gauge_plus = -0.5 * (intact_step + extra);
+  p.gauge_minus = 0.5 * (intact_step + extra);
+  p.gauge_plus_half = p.gauge_plus;
+  p.gauge_minus_half = p.gauge_minus;
+  p.sheared = false;
+  return p;
+}
+
+TEST(JointClosureReport, AProbeThatCannotSeeTheJointHasNoStiffness) {
+  JointCompressParams params;
+  const auto joint = points(0.5e6, 120e6, 31, true), intact = points(0.5e6, 120e6, 31, false);
+  // at 5 MPa the joint adds 1e-7 m: K_inc = 2 * 2e5 / 1e-7 = 4e12 Pa/m; at 80 MPa its step
+  // is no larger than the intact block's (the equilibrium noise of the probe): unresolved
+  const std::vector<ProbePoint> pj = {probe(5e6, 1e-6, 1e-7), probe(80e6, 1e-6, -2e-9)};
+  const std::vector<ProbePoint> pi = {probe(5e6, 1e-6, 0.0), probe(80e6, 1e-6, 0.0)};
+  const json report = closure_report(joint, intact, pj, pi, params);
+  const auto& inc = report.at("incremental");
+  ASSERT_EQ(inc.size(), 2u);
+  EXPECT_NEAR(inc[0].at("K_inc_Pa_per_m").get<double>(), 4e12, 1e-6 * 4e12);
+  EXPECT_TRUE(inc[1].at("K_inc_Pa_per_m").is_null());
+  EXPECT_TRUE(inc[1].at("noise_change").is_null());
+  EXPECT_TRUE(metric(report, "K_inc_5MPa").has_value());
+  EXPECT_FALSE(metric(report, "K_inc_80MPa").has_value());
+  EXPECT_FALSE(metric(report, "K_inc_noise_change_80MPa").has_value());
+}
+
 }  // namespace

@@ -114,6 +114,11 @@ std::vector<double> local_fit_tangent(const std::vector<double>& stress,
 
 namespace {
 
+// A probe whose joint step is not above the intact one's (the joint too stiff
+// for the probe's equilibrium noise to show) has no incremental stiffness:
+// null in the report and no metric, never a stiffness of 0.
+json resolved(double k) { return k > 0.0 ? json(k) : json(nullptr); }
+
 // The shear probe's K_s_inc into `entry` and `metrics` (before K_inc: the files' order).
 void add_shear(const ProbePoint& pj, const ProbePoint& pi, json& entry, json& metrics,
                const std::string& tag) {
@@ -124,10 +129,11 @@ void add_shear(const ProbePoint& pj, const ProbePoint& pi, json& entry, json& me
   const double ks = slip > 0.0 ? 2.0 * pj.delta / slip : 0.0;
   const double ks_half = slip_half > 0.0 ? 2.0 * pj.delta / slip_half : 0.0;
   entry["shear"] = {{"slip_step_m", slip}, {"slip_step_half_ratio_m", slip_half},
-                    {"K_s_inc_Pa_per_m", ks}, {"K_s_inc_half_ratio_Pa_per_m", ks_half},
-                    {"noise_change", ks > 0.0 ? ks_half / ks - 1.0 : 0.0},
+                    {"K_s_inc_Pa_per_m", resolved(ks)}, {"K_s_inc_half_ratio_Pa_per_m", ks_half},
+                    {"noise_change", ks > 0.0 ? json(ks_half / ks - 1.0) : json(nullptr)},
                     {"intact_step_m", pi.shear_plus - pi.shear_minus},
                     {"steps", pj.shear_steps + pi.shear_steps}};
+  if (!(ks > 0.0)) return;  // unresolved: no metric (resolved())
   metrics.push_back({{"name", "K_s_inc_" + tag}, {"value", ks}, {"unit", "Pa/m"}});
   metrics.push_back({{"name", "K_s_inc_noise_change_" + tag},
                      {"value", entry["shear"]["noise_change"]}, {"unit", "1"}});
@@ -148,12 +154,13 @@ json incremental_json(const std::vector<ProbePoint>& joint, const std::vector<Pr
       const double k_half = step_half > 0.0 ? 2.0 * pj.delta / step_half : 0.0;
       out.push_back({{"stress_Pa", pj.stress}, {"delta_Pa", pj.delta},
                      {"closure_step_m", step}, {"closure_step_half_ratio_m", step_half},
-                     {"K_inc_Pa_per_m", k}, {"K_inc_half_ratio_Pa_per_m", k_half},
-                     {"noise_change", k > 0.0 ? k_half / k - 1.0 : 0.0},
+                     {"K_inc_Pa_per_m", resolved(k)}, {"K_inc_half_ratio_Pa_per_m", k_half},
+                     {"noise_change", k > 0.0 ? json(k_half / k - 1.0) : json(nullptr)},
                      {"intact_step_m", pi.gauge_minus - pi.gauge_plus},
                      {"steps", pj.steps + pi.steps}, {"block_balls", pj.balls}});
       const std::string tag = stress_tag(pj.stress);
       if (pj.sheared && pi.sheared) add_shear(pj, pi, out.back(), metrics, tag);
+      if (!(k > 0.0)) continue;  // unresolved: no metric (resolved())
       metrics.push_back({{"name", "K_inc_" + tag}, {"value", k}, {"unit", "Pa/m"}});
       metrics.push_back({{"name", "K_inc_noise_change_" + tag},
                          {"value", out.back()["noise_change"]}, {"unit", "1"}});
@@ -213,8 +220,11 @@ json closure_report(const std::vector<CompressionPoint>& joint,
     if (std::find(reported.begin(), reported.end(), k) != reported.end()) continue;
     reported.push_back(k);
     const std::string tag = stress_tag(stress[k]);
-    metrics.push_back({{"name", "static_stiffness_" + tag}, {"value", stiffness[k]}, {"unit", "Pa/m"}});
-    metrics.push_back({{"name", "static_stiffness_fit_" + tag}, {"value", fitted[k]}, {"unit", "Pa/m"}});
+    // a tangent of 0 is "no slope found" (too few points, closure not growing), not a stiffness
+    if (stiffness[k] > 0.0)
+      metrics.push_back({{"name", "static_stiffness_" + tag}, {"value", stiffness[k]}, {"unit", "Pa/m"}});
+    if (fitted[k] > 0.0)
+      metrics.push_back({{"name", "static_stiffness_fit_" + tag}, {"value", fitted[k]}, {"unit", "Pa/m"}});
     metrics.push_back({{"name", "joint_contacts_" + tag},
                        {"value", joint[k].joint_contacts}, {"unit", "1"}});
   }
