@@ -155,6 +155,8 @@ std::vector<Case> cases() {
                {"'required_balance_Pa' = 0", "(0, 5e+06]"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
+      compress("CompressNoLoad", text(with(uniaxial(), "stresses_Pa", {0.0})),
+               {"'stresses_Pa' has no stress above 0 Pa", "the last above 0"}),
       compress("CompressNumberOverflow",
                spelt(with(uniaxial(), "damping", kSentinel), "12345.5", "-1e999"),
                {"c.json", "not valid JSON", "number overflow"}),

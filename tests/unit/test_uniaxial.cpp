@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "bpm/build/genesis.hpp"
@@ -104,4 +105,19 @@ TEST(Uniaxial, RefusesDecreasingStresses) {
   } catch (const bpm::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("stresses_Pa"), std::string::npos) << e.what();
   }
+}
+
+// One stress gives one secant and one tangent: their spread is not defined,
+// so it is null in the result and no metric (it was written as 0 Pa).
+TEST(Uniaxial, OneStressHasNoSpread) {
+  auto p = uniaxial_params();
+  p.stresses = {2e7};
+  auto m = small_specimen();
+  const auto r = bpm::run_uniaxial(m, p);
+  EXPECT_TRUE(std::isnan(r["E_tangent_sd_Pa"].get<double>()));
+  EXPECT_GT(r["E_secant_mean_Pa"].get<double>(), 0.0);
+  std::vector<std::string> names;
+  for (const auto& metric : r["metrics"]) names.push_back(metric["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"E_tangent_mean", "E_secant_mean", "poisson_ratio",
+                                             "uniaxial_steps"}));
 }

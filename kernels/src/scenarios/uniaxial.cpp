@@ -1,6 +1,7 @@
 #include "bpm/scenarios/uniaxial.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "bpm/core/boundary.hpp"
@@ -18,6 +19,10 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
     if (!(p.stresses[k] > p.stresses[k - 1]))
       throw ParamError("parameter 'stresses_Pa' must increase: entry " + std::to_string(k) +
                        " = " + std::to_string(p.stresses[k]) + " Pa is not above the one before");
+  // E and nu are ratios to the strain of a load: a schedule without one measures neither
+  if (p.stresses.empty() || !(p.stresses.back() > 0.0))
+    throw ParamError("parameter 'stresses_Pa' has no stress above 0 Pa (allowed: increasing "
+                     "values in [0, 1e10] Pa, the last above 0)");
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.relax.damping = require_number(j, "damping", 0.0, 0.99);
   p.relax.solver = static_solver_from_json(j, p.relax.solver);
@@ -117,8 +122,12 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
     for (double x : v) s += x;
     const double mean = v.empty() ? 0.0 : s / v.size();
     for (double x : v) q += (x - mean) * (x - mean);
-    return std::pair{mean, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : 0.0};
+    // one value has no spread: NaN, written as null and left out of the metrics
+    return std::pair{mean, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : std::numeric_limits<double>::quiet_NaN()};
   };
+  if (secant.empty() || tangent.empty())  // a load that moved nothing: no modulus to report
+    throw SimulationError("uniaxial test: no vertical strain under any stress (strain_y of the "
+                          "last increment " + std::to_string(prev_eps) + "); no modulus to report");
   const auto [e_t, e_t_sd] = stats(tangent);
   const auto [e_s, e_s_sd] = stats(secant);
   const auto [nu_m, nu_sd] = stats(nu);
@@ -142,6 +151,10 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
       {{"name", "poisson_ratio"}, {"value", nu_m}, {"unit", "1"}},
       {{"name", "uniaxial_steps"}, {"value", total_steps}, {"unit", "1"}},
   });
+  json& metrics = out["metrics"];  // a spread of one value (NaN) is no metric
+  for (std::size_t k = metrics.size(); k-- > 0;)
+    if (metrics[k]["value"].is_number_float() && std::isnan(metrics[k]["value"].get<double>()))
+      metrics.erase(k);
   if (unconverged > 0) {  // every metric carries the mark, in the results database too
     out["unconverged_increments"] = unconverged;
     for (auto& metric : out["metrics"]) {
