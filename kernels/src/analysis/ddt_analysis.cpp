@@ -16,6 +16,7 @@
 #include "bpm/analysis/ddt.hpp"
 #include "bpm/analysis/joint_waves.hpp"
 #include "bpm/core/state.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm::ddt {
 
@@ -189,6 +190,13 @@ json analyse(const JointWaves& w, const AnalysisParams& p) {
   const auto I = abs_of(w.input), T = abs_of(w.transmitted), R = abs_of(w.reflected);
   const auto T_ref = abs_of(w.reference_transmitted), I_R = abs_of(w.incident_at_reflected);
   const Band band = energy_band(w.frequency, I, p.band_fraction);
+  // One K from one or two bins fits them exactly: a residual of 0 that says nothing.
+  if (band.last - band.first + 1 < 3)
+    throw SimulationError("DDT fit: the band at band_fraction " + number_text(p.band_fraction) +
+                          " of the input's peak holds " +
+                          std::to_string(band.last - band.first + 1) +
+                          " spectrum bins, too few for a fit with a residual (at least 3): lower "
+                          "band_fraction or lengthen the extraction window");
   const Basis c = make_basis(T, T_ref, R, I_R, omega, band, Z);  // corrected (headline)
   const Basis s = make_basis(T, I, R, I, omega, band, Z);        // the paper's input section
 
