@@ -241,8 +241,8 @@ def check_consistency(config):
     check_case_names(config)
     spec, w = config["specimen"], config["waves"]
     sections = w["sections_m"]
-    if list(sections) != sorted(sections):
-        raise ValueError("waves.sections_m must be ascending")
+    if any(not b > a for a, b in zip(sections, sections[1:])):  # a repeat has no travel time
+        raise ValueError(f"waves.sections_m = {list(sections)} must be strictly ascending")
     if sections[-1] >= spec["height_m"] - spec["strip_depth_m"]:
         raise ValueError("waves.sections_m: top section must lie below the top strip "
                          f"(height_m - strip_depth_m = {spec['height_m'] - spec['strip_depth_m']})")

@@ -101,6 +101,8 @@ CONFIG_CASES = [
     ("nan_timestep", setting("waves.dt_s", math.nan), ["waves.dt_s = nan is not a finite number"]),
     ("nan_in_a_list", setting("waves.sections_m", [0.004, math.nan, 0.3]),
      ["waves.sections_m[1] = nan is not a finite number"]),
+    ("section_repeated", setting("waves.sections_m", [0.006, 0.18, 0.18, 0.42]),
+     ["waves.sections_m = [0.006, 0.18, 0.18, 0.42] must be strictly ascending"]),
     ("nan_in_a_packing", setting("packings.hexa_kn_ks.rho_ball_kg_m3", math.nan),
      ["packings.hexa_kn_ks.rho_ball_kg_m3 = nan is not a finite number"]),
     ("name_with_separator", setting("name", "a/b"), ["name: 'a/b' does not match '^[A-Za-z0-9_-]+$'"]),

@@ -21,6 +21,11 @@ WaveTestParams WaveTestParams::from_json(const json& j) {
   WaveTestParams w;
   read_wave_run_keys(j, w);
   w.sections = require_number_list(j, "sections_m", 0.0, 100.0);
+  // two sections at one height have no travel time between them: speeds of 0 / 0
+  for (std::size_t k = 1; k < w.sections.size(); ++k)
+    if (!(w.sections[k] > w.sections[k - 1]))
+      throw ParamError("parameter 'sections_m' must increase: entry " + std::to_string(k) + " = " +
+                       number_text(w.sections[k]) + " m is not above the one before");
   w.polarization = polarization_from_json(j);
   return w;
 }
@@ -53,6 +58,11 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
       }
       row.push_back(best);
     }
+    // sections closer than a ball pick the same balls: their delay would be 0
+    if (!pr.balls.empty() && row == pr.balls.back())
+      throw ParamError("sections at " + number_text(pr.heights[pr.balls.size() - 1]) + " and " +
+                       number_text(h) + " m pick the same probe balls: space 'sections_m' by "
+                       "more than a ball diameter");
     pr.balls.push_back(row);
   }
   return pr;
