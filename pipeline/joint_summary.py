@@ -38,6 +38,12 @@ def static_at(compress, stress):
     """The static stiffnesses at a wave stress: K_inc (probe), and both tangents at the
     nearest schedule point."""
     p = _nearest(compress["points"], stress)
+    # the wave stresses are required points of the compression: one missing is a
+    # mismatch of the two runs, and another stress's tangent would pass for this one's
+    if p is None or abs(p["stress_Pa"] - stress) > 1e-3 * stress:
+        raise ValueError(f"the compression has no point at the wave stress {stress:g} Pa "
+                         f"(nearest {None if p is None else p['stress_Pa']:g} Pa): the static "
+                         "and the wave runs come from different schedules")
     inc = _nearest(compress.get("incremental", []), stress)
     if inc is not None and abs(inc["stress_Pa"] - stress) > 1e-3 * stress:
         inc = None
