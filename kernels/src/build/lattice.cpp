@@ -54,7 +54,15 @@ LatticeParams LatticeParams::from_json(const json& j) {
   p.height = require_number(j, "height_m", 2.0 * p.radius, 100.0);
   p.rock = LinearBondedLaw::Params::from_json(j);
   p.rho_ball = require_positive(j, "rho_ball_kg_m3", 1e5);
-  p.strip_depth = require_positive(j, "strip_depth_m", 1.0);
+  // deeper than half the specimen, the top and bottom strips would share balls
+  p.strip_depth = require_positive(j, "strip_depth_m", 0.5 * std::min(p.width, p.height));
+  // the disks a row times the rows (rows 2r or sqrt(3) r apart), as genesis caps its vessel
+  const double rows = p.height / ((p.kind == "hexagonal" ? std::sqrt(3.0) : 2.0) * p.radius) + 1;
+  const double disks = (p.width / (2.0 * p.radius) + 1) * rows;
+  if (disks > 5e6)
+    throw ParamError("the lattice " + number_text(p.width) + " m x " + number_text(p.height) +
+                     " m of radius " + number_text(p.radius) + " m holds about " +
+                     number_text(std::round(disks)) + " disks (allowed: at most 5000000)");
   p.periodic_x = optional_bool(j, "periodic_x", false);
   if (p.periodic_x) check_periodic_width(p);
   return p;
