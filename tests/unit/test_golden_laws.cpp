@@ -7,6 +7,8 @@
 // thousand ulp) is ample: any difference of substance is many orders larger.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -191,6 +193,43 @@ TEST(GoldenLaws, TablesCoverEveryRegime) {
     EXPECT_GT(second, 0);
     EXPECT_GT(sliding_first, 0);
     EXPECT_GT(sliding_second, 0);
+  }
+  {  // the parallel bond: each regime told from a case's inputs and outputs, not its label
+    const auto t = read(fs::path(BPM_GOLDEN_DIR) / "parallel_bond.json");
+    const auto& p = t.at("params");
+    const double kn = p.at("kn_N_per_m"), mu = p.at("friction");
+    const double bkn = p.at("bond_kn_Pa_per_m"), bks = p.at("bond_ks_Pa_per_m");
+    const double sc = p.at("bond_tensile_strength_Pa"), tc = p.at("bond_shear_strength_Pa");
+    int contact = 0, compression = 0, tension = 0, bending = 0, slip = 0, stays_broken = 0;
+    int break_tension = 0, break_bending = 0, break_shear = 0;
+    for (const auto& c : t.at("cases")) {
+      const double u = c.at("overlap_m"), dt = c.at("dt_s"), r = c.at("r_min_m");
+      const double rb = double(p.at("bond_radius_multiplier")) * r;
+      const double area = 2.0 * rb, inertia = 2.0 / 3.0 * rb * rb * rb;  // per metre of thickness
+      const bool in = c.at("bonded_in"), out = c.at("bonded");
+      const auto bond_in = c.value("bond_in", std::vector<double>{0.0, 0.0, 0.0});
+      const auto bond = c.at("bond").get<std::vector<double>>();
+      // the bond's forces after this step's increments, before any break (the header's formulas)
+      const double fn_b = bond_in[0] + bkn * area * c.value("normal_rate_m_s", 0.0) * dt;
+      const double fs_b = bond_in[1] + bks * area * double(c.at("shear_rate_m_s")) * dt;
+      const double m_b = bond_in[2] - bkn * inertia * c.value("rotation_rate_rad_s", 0.0) * dt;
+      const double sigma = -fn_b / area + std::abs(m_b) * rb / inertia;
+      const double tau = std::abs(fs_b) / area;
+      EXPECT_FALSE(!in && out) << c.value("what", std::string()) << ": a bond formed";
+      contact += !in && u > 0.0 && double(c.at("normal_force_N")) == kn * u;
+      stays_broken += !in && !out && c.contains("normal_rate_m_s");
+      compression += out && bond[0] > 0.0;
+      tension += out && bond[0] < 0.0;
+      bending += out && bond[2] != 0.0;
+      slip += out && u > 0.0 && std::abs(double(c.at("shear_force_N"))) == mu * kn * u;
+      const bool broke = in && !out;
+      break_shear += broke && tau >= tc;
+      break_tension += broke && tau < tc && sigma >= sc && m_b == 0.0;
+      break_bending += broke && tau < tc && sigma >= sc && m_b != 0.0;
+    }
+    for (int n : {contact, compression, tension, bending, slip, stays_broken, break_tension,
+                  break_bending, break_shear})
+      EXPECT_GT(n, 0);
   }
 }
 
