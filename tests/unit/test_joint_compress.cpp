@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "bpm/build/genesis.hpp"
 #include "bpm/build/joint.hpp"
@@ -77,9 +78,22 @@ TEST(JointCompression, ClosureIsHyperbolicAndContactsGrow) {
                 q["noise_change"].get<double>());
     EXPECT_LT(std::abs(q["noise_change"].get<double>()), 0.02);
   }
-  // Fig. 8 comes from the law itself: continuous at the knee
+  // Fig. 8 comes from the law itself: two straight branches that meet at the
+  // knee U* (sample 20 of 60, U = 3 U* k / 60). Each branch's line through two
+  // of its own samples reaches the knee's force to round-off; a jump at the
+  // knee, or a knee elsewhere, misses it by the jump.
   const auto& law = r["law_curve"];
-  EXPECT_GT(law["normal"]["force_N"].back().get<double>(), 0.0);
+  const auto u = law["normal"]["overlap_m"].get<std::vector<double>>();
+  const auto f = law["normal"]["force_N"].get<std::vector<double>>();
+  ASSERT_EQ(f.size(), 61u);
+  EXPECT_NEAR(u[20], law["u_star_m"].get<double>(), 1e-12 * u[20]);
+  auto line = [&](int a, int b, double at) {
+    return f[a] + (f[b] - f[a]) / (u[b] - u[a]) * (at - u[a]);
+  };
+  EXPECT_NEAR(line(17, 19, u[20]), f[20], 1e-9 * f[20]) << "first branch";
+  EXPECT_NEAR(line(21, 23, u[20]), f[20], 1e-9 * f[20]) << "second branch";
+  EXPECT_GT((f[23] - f[21]) / (u[23] - u[21]), (f[19] - f[17]) / (u[19] - u[17]))
+      << "the second branch is the stiffer";
 }
 
 // The Bandis fit recovers the hyperbola it is given, from closures measured
