@@ -245,3 +245,21 @@ TEST(JointDynamic, SectionsOutsideTheSpecimenAreRefused) {
   expect_refused(high, "top_offset_m", height - hj);
   EXPECT_NO_THROW(bpm::joint_probe_positions(rock, inject_params()));
 }
+
+// A step above the critical one is refused naming the key the user wrote,
+// dt_s, and its value, not the transition's mass-scaled step.
+TEST(JointDynamic, ATimestepAboveCriticalNamesTheKey) {
+  auto rock = compressed_joint();
+  auto p = inject_params();
+  p.dt = 1e-6;  // the small rock's critical step is near 6e-8 s
+  const auto probes = bpm::joint_probe_positions(rock, p);
+  try {
+    bpm::run_joint_inject(rock, p, probes, {}, {}, false);
+    ADD_FAILURE() << "dt = 1e-6 s was accepted";
+  } catch (const bpm::ParamError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("parameter 'dt_s' = 1e-06 s exceeds the critical timestep"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("(allowed range (0, "), std::string::npos) << m;
+  }
+}

@@ -140,6 +140,25 @@ TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
 
 }  // namespace
 
+namespace {
+// The stepper starts at the transition's scaled masses and dt * sqrt(s0); its
+// refusal of a dt above the critical step would name that scaled dt. Said
+// instead for the key the user wrote, at the real masses (both sides of the
+// comparison scale by sqrt(s0)).
+Stepper stepper_at_real_dt(Model& m, const StepSettings& s, BoundarySet boundaries, double dt,
+                           double s0) {
+  try {
+    return Stepper(m, s, std::move(boundaries));
+  } catch (const ParamError&) {
+    const double dt_crit = critical_timestep(m) / std::sqrt(s0);
+    if (!(dt > dt_crit)) throw;
+    throw ParamError("parameter 'dt_s' = " + number_text(dt) + " s exceeds the critical timestep " +
+                     number_text(dt_crit) + " s of this model (allowed range (0, " +
+                     number_text(dt_crit) + "] s)");
+  }
+}
+}  // namespace
+
 JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
                                    const ProbePositions& probes,
                                    const std::vector<double>& probe_heights_m,
@@ -160,7 +179,7 @@ JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,
   }
   StepSettings s{.dt = p.dt * std::sqrt(s0)};  // refused here when dt exceeds dt_crit
   s.max_kinetic_energy = 0.5 * m.total_mass() * std::pow(100.0 * p.amplitude, 2);
-  Stepper st(m, s, std::move(boundaries));
+  Stepper st = stepper_at_real_dt(m, s, std::move(boundaries), p.dt, s0);
 
   JointInjectResult out;
   out.transition = settled.start_settled ? settled_transition(m, p)
