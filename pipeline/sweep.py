@@ -25,6 +25,8 @@ import sys
 
 import yaml
 
+from stage_runner import write_text_atomic
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STUDY_NAME = re.compile(r"[A-Za-z0-9_-]+")  # config.schema.yaml's pattern of `name`
 
@@ -113,8 +115,7 @@ def main(argv):
     os.makedirs(folder, exist_ok=True)
     for name, point in planned:
         path = os.path.join(folder, f"{name}.yaml")
-        with open(path, "w") as handle:
-            yaml.safe_dump(point, handle, sort_keys=True)
+        write_text_atomic(path, yaml.safe_dump(point, sort_keys=True))  # never half a config
         print(f"sweep: study {name} ({path})", file=sys.stderr, flush=True)
         cmd = ["snakemake", "-s", os.path.join(REPO, "Snakefile"), *argv[1:], "--configfile",
                os.path.join(REPO, "configs", "paper.yaml"), path]
