@@ -20,12 +20,13 @@
 //  - the peak's parabola through samples 0.2 us apart on a 100 us wide
 //    peak, and the probes' heights (exact to round-off): below 1e-4.
 // So 0.2 % holds with a margin of ten; a 0.4 % error in a stiffness or a
-// mass (0.2 % in c) would fail it. S within 1 %: the same terms at S
+// mass (0.2 % in c) would fail it. S within 0.2 % too: the same terms at S
 // wavelengths (qa ~0.02, ~2e-5), plus the coupling to the disks' rotations,
 // whose optical branch lies near the lattice's highest frequencies, far
 // above 30 kHz: its correction to the acoustic speed is also of order
-// (qa)^2. The held-rotation speed sqrt((3kn + 9ks)/(2 pi rho)), 12 % and
-// 25 % faster, and a wrong formula would fail it.
+// (qa)^2. So the budget is P's, below 2e-4. The held-rotation speed
+// sqrt((3kn + 9ks)/(2 pi rho)), 12 % and 25 % faster, and a wrong formula
+// would fail it by far.
 // Measured: P -0.001 % (peak and xcorr), the held strip -1.39 % / -1.54 %;
 // S -0.002 % / -0.006 % (kn = ks) and -0.004 % / -0.003 % (kn = 2.5 ks).
 #include <gtest/gtest.h>
@@ -110,7 +111,7 @@ TEST(PeriodicWaves, PWaveTravelsAtTheBulkSpeedWithin0p2Percent) {
 
 class PeriodicSWave : public ::testing::TestWithParam<double> {};  // kn / ks
 
-TEST_P(PeriodicSWave, TravelsAtTheLongWaveSpeedWithin1Percent) {
+TEST_P(PeriodicSWave, TravelsAtTheLongWaveSpeedWithinTwoPerMille) {
   const double kn = 6.2e10, ks = kn / GetParam();
   const double cs = bulk_cs(kn, ks);
   EXPECT_NEAR(lattice_cs("hexagonal", kn, ks, kRho) / cs, 1.0, 1e-12);
@@ -118,8 +119,8 @@ TEST_P(PeriodicSWave, TravelsAtTheLongWaveSpeedWithin1Percent) {
   char what[64];
   std::snprintf(what, sizeof what, "S, periodic, kn = %.1f ks", GetParam());
   print(what, r, cs);
-  EXPECT_NEAR(r.c_peak / cs, 1.0, 0.01);
-  EXPECT_NEAR(r.c_xcorr / cs, 1.0, 0.01);
+  EXPECT_NEAR(r.c_peak / cs, 1.0, 2e-3);
+  EXPECT_NEAR(r.c_xcorr / cs, 1.0, 2e-3);
   const double cs_locked = std::sqrt((3.0 * kn + 9.0 * ks) / (2.0 * kPi * kRho));
   EXPECT_GT(cs_locked / r.c_peak - 1.0, 0.05);  // the disks turn: not the locked speed
   EXPECT_GT(r.amplitude / kAmplitude, 0.5);     // the wave got there
