@@ -123,7 +123,8 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
     const double mean = v.empty() ? 0.0 : s / v.size();
     for (double x : v) q += (x - mean) * (x - mean);
     // one value has no spread: NaN, written as null and left out of the metrics
-    return std::pair{mean, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : std::numeric_limits<double>::quiet_NaN()};
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    return std::pair{mean, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : none};
   };
   if (secant.empty() || tangent.empty())  // a load that moved nothing: no modulus to report
     throw SimulationError("uniaxial test: no vertical strain under any stress (strain_y of the "
