@@ -21,14 +21,15 @@ def param_hash(params):
     return hashlib.sha256(canonical_json(params).encode()).hexdigest()
 
 
-def write_text_atomic(path, text):
-    """Write to a temp file in the same folder then rename, so readers never see half a file."""
+def write_atomic(path, fill, mode="w"):
+    """fill(handle) writes the content into a temp file in the same folder, which is then
+    renamed to path, so readers never see half a file; mode "wb" for binary content."""
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.splitext(path)[1])
     try:
-        with os.fdopen(fd, "w") as handle:
-            handle.write(text)
+        with os.fdopen(fd, mode) as handle:
+            fill(handle)
         mask = os.umask(0)  # mkstemp's 0600 would hide the file from the others
         os.umask(mask)
         os.chmod(tmp, 0o666 & ~mask)
@@ -37,6 +38,10 @@ def write_text_atomic(path, text):
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def write_text_atomic(path, text):
+    write_atomic(path, lambda handle: handle.write(text))
 
 
 def write_json_atomic(path, obj):

@@ -7,15 +7,14 @@ either the previous file or the complete new one.
 """
 import os
 import sys
-import tempfile
 
-# The text writer lives one folder up, in pipeline/stage_runner.py, shared with the stages.
+# The atomic writers live one folder up, in pipeline/stage_runner.py, shared with the stages.
 # Appended rather than put first, so a figure script's own siblings keep priority
 # (figures/speed_estimators.py has the same name as pipeline/speed_estimators.py).
 _PIPELINE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if _PIPELINE not in sys.path:
     sys.path.append(_PIPELINE)
-from stage_runner import write_text_atomic  # noqa: E402 (the figures' text outputs)
+from stage_runner import write_atomic, write_text_atomic  # noqa: E402
 
 __all__ = ["save_png", "write_text_atomic"]
 
@@ -27,17 +26,5 @@ def save_png(fig, out, **savefig_kwargs):
     are those a direct fig.savefig(out, ...) would write. format is forced to "png":
     savefig cannot guess it from a file handle's name.
     """
-    folder = os.path.dirname(os.path.abspath(out))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".png")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            fig.savefig(handle, **{**savefig_kwargs, "format": "png"})
-        mask = os.umask(0)  # mkstemp's 0600 would hide the figure from the others
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(out, lambda handle: fig.savefig(handle, **{**savefig_kwargs, "format": "png"}),
+                 "wb")
