@@ -2,6 +2,7 @@
 // band, equilibrium reached, and bad parameters refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -120,4 +121,42 @@ TEST(Uniaxial, OneStressHasNoSpread) {
   for (const auto& metric : r["metrics"]) names.push_back(metric["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"E_tangent_mean", "E_secant_mean", "poisson_ratio",
                                              "uniaxial_steps"}));
+}
+
+// An independent bound on E (the Voigt, or affine, bound): no specimen is
+// stiffer than when every ball follows the imposed strain. With the sides
+// held (eps_xx = 0, the test's platens hold x at top and bottom) and no
+// rotation, a contact of branch length l and normal n stores
+//   1/2 l^2 eps^2 (kn n_y^4 + ks n_x^2 n_y^2),
+// so the affine confined modulus is C_yyyy = (1/A) sum_c l^2 (kn n_y^4 +
+// ks n_x^2 n_y^2) over the contacts that carry force (bonded or touching), A
+// the area of the ball centres' box. The real specimen relaxes below it
+// (the balls move and turn off the affine field, and its sides are free):
+// E <= C_yyyy. On the paper's BPM the bound is 58 GPa against E = 41 GPa; the
+// held strips, the specimen's edges and the force-weighted top move it by a few
+// percent, far inside that margin. A stiffness counted twice would exceed it.
+TEST(Uniaxial, EIsBelowTheAffineBound) {
+  auto m = small_specimen();
+  const auto& p = m.particles;
+  const auto& c = m.contacts;
+  const double kn = 6.2e10, ks = 2.48e10;  // N/m, small_bpm_params
+  double xmin = p.x[0], xmax = p.x[0], ymin = p.y[0], ymax = p.y[0];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    xmin = std::min(xmin, p.x[i]); xmax = std::max(xmax, p.x[i]);
+    ymin = std::min(ymin, p.y[i]); ymax = std::max(ymax, p.y[i]);
+  }
+  double sum = 0.0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double dx = p.x[c.j[k]] - p.x[c.i[k]], dy = p.y[c.j[k]] - p.y[c.i[k]];
+    const double l = std::hypot(dx, dy);
+    if (!c.bonded[k] && l >= p.radius[c.i[k]] + p.radius[c.j[k]]) continue;  // carries nothing
+    const double nx = dx / l, ny = dy / l;
+    sum += l * l * (kn * ny * ny * ny * ny + ks * nx * nx * ny * ny);
+  }
+  const double bound = sum / ((xmax - xmin) * (ymax - ymin));  // Pa, per metre of thickness
+  const auto r = bpm::run_uniaxial(m, uniaxial_params());
+  const double e = r["E_secant_mean_Pa"].get<double>();
+  std::printf("E %.4g Pa, affine confined bound %.4g Pa (E / bound %.3f)\n", e, bound, e / bound);
+  EXPECT_LT(e, bound);
+  EXPECT_GT(e, 0.0);
 }
