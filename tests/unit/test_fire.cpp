@@ -84,9 +84,12 @@ TEST(Fire, GivesTheElasticConstantsOfLocalDamping) {
               e_d, nu_f, nu_d, fire["total_steps"].get<int>(), damped["total_steps"].get<int>());
   ASSERT_EQ(fire["curve"].size(), 3u);  // one row per stress, each checked below
   for (const auto& row : fire["curve"]) EXPECT_TRUE(row["converged"].get<bool>());
-  // The two equilibria differ by the residual of a ratio of 1e-5, which
-  // moves the boundaries by ~1e-5 of the strain per relaxation length; 0.5 %
-  // is the acceptance band of the paper study's comparison (docs/static_solver.md).
+  // The two equilibria differ by their residuals at a ratio of 1e-5: measured
+  // here 0.19 % in E and 0.08 % in nu, and 0.05-0.13 % on the paper's BPM
+  // (docs/static_solver.md, "Accuracy of the uniaxial test"), where the
+  // difference is seen to shrink in proportion to the ratio (about 1 % at
+  // 1e-4). 0.5 % is the band the paper study's comparison allows, not a
+  // derived bound; it is 2.6 times the difference measured here.
   EXPECT_NEAR(e_f, e_d, 5e-3 * e_d);
   EXPECT_NEAR(nu_f, nu_d, 5e-3 * nu_d);
   // what FIRE is for: the same equilibrium in fewer steps (2,800 against 3,600)
