@@ -57,7 +57,34 @@ enum class Top { Absorbing, Free };
 struct ColumnRun {
   std::vector<double> v;  // probe velocity along the wave's motion, per step
   double probe_x, probe_y;
+  long probe_row, rows;   // the probe's row above the driven bottom row, and the column's rows
 };
+
+// The column is a bundle of identical 1D chains (header): the same chain,
+// integrated here on its own (masses m = rho pi r^2 t, springs k, the bottom
+// mass driven by the pulse's velocity, the same central differences and dt),
+// is an independent reference for the pulse that reaches the probe. Its peak
+// velocity at the probe's row over n steps; the top end is free.
+double chain_peak(double k, long rows, long probe_row, long n_steps) {
+  const double m = kRho * kPi * kR * kR * kThickness;
+  const Ricker pulse{kFrequency, kAmplitude, kShiftPeriods / kFrequency};
+  std::vector<double> u(rows, 0.0), v(rows, 0.0), f(rows, 0.0);
+  double peak = 0.0;
+  for (long n = 0; n < n_steps; ++n) {
+    for (long i = 1; i < rows; ++i) {
+      f[i] = -k * (u[i] - u[i - 1]);
+      if (i + 1 < rows) f[i] += k * (u[i + 1] - u[i]);
+    }
+    v[0] = pulse((n + 0.5) * kDt);
+    u[0] += v[0] * kDt;
+    for (long i = 1; i < rows; ++i) {
+      v[i] += f[i] * kDt / m;
+      u[i] += v[i] * kDt;
+    }
+    peak = std::max(peak, std::abs(v[probe_row]));
+  }
+  return peak;
+}
 
 double wave_speed(Wave w) {
   return w == Wave::P ? lattice_cp("rectangular", kKn, kKs, kRho)
@@ -105,7 +132,9 @@ ColumnRun run_column(double height, Wave wave, Top top_kind, long n_steps) {
   Stepper stepper(m, StepSettings{.dt = kDt}, std::move(b));
   const auto& p = m.particles;
   const auto probe = bpm::nearest_ball(p, 0.5 * (box.xmin + box.xmax), box.ymin + kProbeHeight);
-  ColumnRun r{{}, p.x[probe], p.y[probe]};
+  // rows 2r apart from the bottom row, ten balls a row
+  ColumnRun r{{}, p.x[probe], p.y[probe], std::lround((p.y[probe] - box.ymin) / (2.0 * kR)),
+              static_cast<long>(p.size() / 10)};
   r.v.reserve(n_steps);
   for (long n = 0; n < n_steps; ++n) {
     stepper.step();
@@ -139,9 +168,17 @@ void check_absorption(Wave wave) {
               "%.4g m/s (source %.4g); reflection: absorbing top %.3f %%, free top %.1f %%\n",
               wave == Wave::P ? "P" : "S", c, 1e3 * c / kFrequency, 1e3 * below_top, incoming,
               kAmplitude, 100.0 * reflection, 100.0 * free_reflection);
-  // The pulse reaches the probe at full amplitude: a 1D chain does not spread
-  // it, and at lambda/d >= 45 its dispersion changes the peak by ~1 %.
-  EXPECT_NEAR(incoming / kAmplitude, 1.0, 0.05);
+  // The pulse reaches the probe as the 1D chain carries it: the same peak, to
+  // the sampling of the two peaks at steps of dt (a Ricker peak curves as
+  // 1 - 3 (pi f (t - t0))^2, so a sample up to dt/2 off it is low by at most
+  // 3 (pi f dt / 2)^2 = 5e-5; measured 3e-6 for P, 2e-5 for S). The chain's own
+  // dispersion takes 3e-5 (P) and 3e-4 (S) off the source's amplitude, at
+  // lambda/d 72 and 46.
+  const double chain = chain_peak(wave == Wave::P ? kKn : kKs, ref.rows, ref.probe_row, n);
+  std::printf("incoming peak %.6g m/s, the 1D chain's %.6g m/s (%+.2e), the source's %.6g\n",
+              incoming, chain, incoming / chain - 1.0, kAmplitude);
+  EXPECT_NEAR(incoming / chain, 1.0, 1e-4);
+  EXPECT_GT(incoming / kAmplitude, 0.9);  // the pulse got there
   // Resende et al.: more than 99 % efficiency. Held here to the chain's own
   // reflection: R = theta^2/16 at the peak frequency (theta = 2 pi f 2r / c:
   // 0.048 % for P, 0.119 % for S) is what the dashpot leaves, and the
