@@ -88,19 +88,28 @@ TEST(JointClosureReport, TheRiseNeedsBothOfItsStresses) {
   EXPECT_FALSE(metric(quick, "static_stiffness_120MPa").has_value());
   // nor one that starts above 1 MPa
   EXPECT_FALSE(metric(report_of(5e6, 120e6, 10), "stiffness_rise_1_120MPa").has_value());
+  // nor one whose closure stops growing at the end (a tangent of 0 at 120 MPa: no slope)
+  // (both tops where they were at point 29, so the closure is that of point 29 exactly)
+  auto flat_joint = points(0.5e6, 120e6, 31, true), flat_intact = points(0.5e6, 120e6, 31, false);
+  flat_joint[30].top_displacement = flat_joint[29].top_displacement;
+  flat_intact[30].top_displacement = flat_intact[29].top_displacement;
+  const json flat = closure_report(flat_joint, flat_intact, {}, {}, JointCompressParams{});
+  ASSERT_EQ(flat.at("points").at(30).at("tangent_stiffness_Pa_per_m").get<double>(), 0.0);
+  EXPECT_FALSE(metric(flat, "stiffness_rise_1_120MPa").has_value());
+  EXPECT_FALSE(metric(flat, "static_stiffness_120MPa").has_value());
 }
 
 // A probe of the joint (gauge steps of the jointed and the intact block under
 // +-delta). K_inc = 2 delta / (joint's step - intact's); the joint's extra
-// step here is `extra` (m).
-ProbePoint probe(double stress, double intact_step, double extra) {
+// step here is `extra` (m) at the probe ratio and `extra_half` at its half.
+ProbePoint probe(double stress, double intact_step, double extra, double extra_half) {
   ProbePoint p;
   p.stress = stress;
   p.delta = 2e5;
   p.gauge_plus = -0.5 * (intact_step + extra);
   p.gauge_minus = 0.5 * (intact_step + extra);
-  p.gauge_plus_half = p.gauge_plus;
-  p.gauge_minus_half = p.gauge_minus;
+  p.gauge_plus_half = -0.5 * (intact_step + extra_half);
+  p.gauge_minus_half = 0.5 * (intact_step + extra_half);
   p.sheared = false;
   return p;
 }
@@ -108,17 +117,29 @@ ProbePoint probe(double stress, double intact_step, double extra) {
 TEST(JointClosureReport, AProbeThatCannotSeeTheJointHasNoStiffness) {
   JointCompressParams params;
   const auto joint = points(0.5e6, 120e6, 31, true), intact = points(0.5e6, 120e6, 31, false);
-  // at 5 MPa the joint adds 1e-7 m: K_inc = 2 * 2e5 / 1e-7 = 4e12 Pa/m; at 80 MPa its step
-  // is no larger than the intact block's (the equilibrium noise of the probe): unresolved
-  const std::vector<ProbePoint> pj = {probe(5e6, 1e-6, 1e-7), probe(80e6, 1e-6, -2e-9)};
-  const std::vector<ProbePoint> pi = {probe(5e6, 1e-6, 0.0), probe(80e6, 1e-6, 0.0)};
+  // At 5 MPa the joint adds 1e-7 m, and 1.01e-7 at the half ratio: K_inc = 2 * 2e5 / 1e-7 =
+  // 4e12 Pa/m, noise change 1 / 1.01 - 1. At 25 MPa it adds 1e-7 at the probe ratio but
+  // nothing at its half: K_inc, and no noise change. At 80 MPa its step is no larger than the
+  // intact block's (the equilibrium noise of the probe): unresolved.
+  const std::vector<ProbePoint> pj = {probe(5e6, 1e-6, 1e-7, 1.01e-7),
+                                      probe(25e6, 1e-6, 1e-7, 0.0),
+                                      probe(80e6, 1e-6, -2e-9, -2e-9)};
+  const std::vector<ProbePoint> pi = {probe(5e6, 1e-6, 0.0, 0.0), probe(25e6, 1e-6, 0.0, 0.0),
+                                      probe(80e6, 1e-6, 0.0, 0.0)};
   const json report = closure_report(joint, intact, pj, pi, params);
   const auto& inc = report.at("incremental");
-  ASSERT_EQ(inc.size(), 2u);
+  ASSERT_EQ(inc.size(), 3u);
   EXPECT_NEAR(inc[0].at("K_inc_Pa_per_m").get<double>(), 4e12, 1e-6 * 4e12);
-  EXPECT_TRUE(inc[1].at("K_inc_Pa_per_m").is_null());
+  EXPECT_NEAR(inc[0].at("noise_change").get<double>(), 1.0 / 1.01 - 1.0, 1e-6);
+  EXPECT_NEAR(inc[1].at("K_inc_Pa_per_m").get<double>(), 4e12, 1e-6 * 4e12);
+  EXPECT_TRUE(inc[1].at("K_inc_half_ratio_Pa_per_m").is_null());
   EXPECT_TRUE(inc[1].at("noise_change").is_null());
+  EXPECT_TRUE(inc[2].at("K_inc_Pa_per_m").is_null());
+  EXPECT_TRUE(inc[2].at("noise_change").is_null());
   EXPECT_TRUE(metric(report, "K_inc_5MPa").has_value());
+  EXPECT_TRUE(metric(report, "K_inc_noise_change_5MPa").has_value());
+  EXPECT_TRUE(metric(report, "K_inc_25MPa").has_value());
+  EXPECT_FALSE(metric(report, "K_inc_noise_change_25MPa").has_value());
   EXPECT_FALSE(metric(report, "K_inc_80MPa").has_value());
   EXPECT_FALSE(metric(report, "K_inc_noise_change_80MPa").has_value());
 }

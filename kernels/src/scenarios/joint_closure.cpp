@@ -118,6 +118,10 @@ namespace {
 // for the probe's equilibrium noise to show) has no incremental stiffness:
 // null in the report and no metric, never a stiffness of 0.
 json resolved(double k) { return k > 0.0 ? json(k) : json(nullptr); }
+// The relative change of K between the probe ratio and its half, null unless both resolved.
+json noise_change(double k, double k_half) {
+  return k > 0.0 && k_half > 0.0 ? json(k_half / k - 1.0) : json(nullptr);
+}
 
 // The shear probe's K_s_inc into `entry` and `metrics` (before K_inc: the files' order).
 void add_shear(const ProbePoint& pj, const ProbePoint& pi, json& entry, json& metrics,
@@ -129,14 +133,16 @@ void add_shear(const ProbePoint& pj, const ProbePoint& pi, json& entry, json& me
   const double ks = slip > 0.0 ? 2.0 * pj.delta / slip : 0.0;
   const double ks_half = slip_half > 0.0 ? 2.0 * pj.delta / slip_half : 0.0;
   entry["shear"] = {{"slip_step_m", slip}, {"slip_step_half_ratio_m", slip_half},
-                    {"K_s_inc_Pa_per_m", resolved(ks)}, {"K_s_inc_half_ratio_Pa_per_m", ks_half},
-                    {"noise_change", ks > 0.0 ? json(ks_half / ks - 1.0) : json(nullptr)},
+                    {"K_s_inc_Pa_per_m", resolved(ks)},
+                    {"K_s_inc_half_ratio_Pa_per_m", resolved(ks_half)},
+                    {"noise_change", noise_change(ks, ks_half)},
                     {"intact_step_m", pi.shear_plus - pi.shear_minus},
                     {"steps", pj.shear_steps + pi.shear_steps}};
   if (!(ks > 0.0)) return;  // unresolved: no metric (resolved())
   metrics.push_back({{"name", "K_s_inc_" + tag}, {"value", ks}, {"unit", "Pa/m"}});
-  metrics.push_back({{"name", "K_s_inc_noise_change_" + tag},
-                     {"value", entry["shear"]["noise_change"]}, {"unit", "1"}});
+  if (!entry["shear"]["noise_change"].is_null())
+    metrics.push_back({{"name", "K_s_inc_noise_change_" + tag},
+                       {"value", entry["shear"]["noise_change"]}, {"unit", "1"}});
 }
 
 // K_inc of the probes at the same stress, jointed and intact (K_s_inc too when both sheared).
@@ -154,16 +160,17 @@ json incremental_json(const std::vector<ProbePoint>& joint, const std::vector<Pr
       const double k_half = step_half > 0.0 ? 2.0 * pj.delta / step_half : 0.0;
       out.push_back({{"stress_Pa", pj.stress}, {"delta_Pa", pj.delta},
                      {"closure_step_m", step}, {"closure_step_half_ratio_m", step_half},
-                     {"K_inc_Pa_per_m", resolved(k)}, {"K_inc_half_ratio_Pa_per_m", k_half},
-                     {"noise_change", k > 0.0 ? json(k_half / k - 1.0) : json(nullptr)},
+                     {"K_inc_Pa_per_m", resolved(k)}, {"K_inc_half_ratio_Pa_per_m", resolved(k_half)},
+                     {"noise_change", noise_change(k, k_half)},
                      {"intact_step_m", pi.gauge_minus - pi.gauge_plus},
                      {"steps", pj.steps + pi.steps}, {"block_balls", pj.balls}});
       const std::string tag = stress_tag(pj.stress);
       if (pj.sheared && pi.sheared) add_shear(pj, pi, out.back(), metrics, tag);
       if (!(k > 0.0)) continue;  // unresolved: no metric (resolved())
       metrics.push_back({{"name", "K_inc_" + tag}, {"value", k}, {"unit", "Pa/m"}});
-      metrics.push_back({{"name", "K_inc_noise_change_" + tag},
-                         {"value", out.back()["noise_change"]}, {"unit", "1"}});
+      if (!out.back()["noise_change"].is_null())
+        metrics.push_back({{"name", "K_inc_noise_change_" + tag},
+                           {"value", out.back()["noise_change"]}, {"unit", "1"}});
     }
   return out;
 }
@@ -230,7 +237,7 @@ json closure_report(const std::vector<CompressionPoint>& joint,
   }
   // Named for its two stresses: a schedule that does not reach both has no such rise (a
   // nearest point would pass another ratio off under this name), nor does a zero stiffness.
-  if (in_range(1e6) && in_range(120e6) && stiffness[at(1e6)] > 0.0)
+  if (in_range(1e6) && in_range(120e6) && stiffness[at(1e6)] > 0.0 && stiffness[at(120e6)] > 0.0)
     metrics.push_back({{"name", "stiffness_rise_1_120MPa"},
                        {"value", stiffness[at(120e6)] / stiffness[at(1e6)]}, {"unit", "1"}});
   metrics.push_back({{"name", "closure_max"}, {"value", closure.back()}, {"unit", "m"}});
