@@ -138,9 +138,6 @@ TransitionReport settle(Stepper& st, Model& m, const JointInjectParams& p,
   return r;
 }
 
-}  // namespace
-
-namespace {
 // The stepper starts at the transition's scaled masses and dt * sqrt(s0); its
 // refusal of a dt above the critical step would name that scaled dt. Said
 // instead for the key the user wrote, at the real masses (both sides of the
@@ -157,6 +154,7 @@ Stepper stepper_at_real_dt(Model& m, const StepSettings& s, BoundarySet boundari
                      number_text(dt_crit) + "] s)");
   }
 }
+
 }  // namespace
 
 JointInjectResult run_joint_inject(Model& m, const JointInjectParams& p,

@@ -144,18 +144,18 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
               {"E_secant_mean_Pa", e_s},
               {"nu_mean", nu_m},
               {"nu_sd", nu_sd}};
-  out["metrics"] = json::array({
-      {{"name", "E_tangent_mean"}, {"value", e_t}, {"unit", "Pa"}},
-      {{"name", "E_tangent_sd"}, {"value", e_t_sd}, {"unit", "Pa"}},
-      {{"name", "E_secant_mean"}, {"value", e_s}, {"unit", "Pa"}},
-      {{"name", "E_secant_sd"}, {"value", e_s_sd}, {"unit", "Pa"}},
-      {{"name", "poisson_ratio"}, {"value", nu_m}, {"unit", "1"}},
-      {{"name", "uniaxial_steps"}, {"value", total_steps}, {"unit", "1"}},
-  });
-  json& metrics = out["metrics"];  // a spread of one value (NaN) is no metric
-  for (std::size_t k = metrics.size(); k-- > 0;)
-    if (metrics[k]["value"].is_number_float() && std::isnan(metrics[k]["value"].get<double>()))
-      metrics.erase(k);
+  json metrics = json::array();
+  auto add = [&](const char* name, double value, const char* unit) {
+    if (std::isnan(value)) return;  // a spread of one value is no metric
+    metrics.push_back({{"name", name}, {"value", value}, {"unit", unit}});
+  };
+  add("E_tangent_mean", e_t, "Pa");
+  add("E_tangent_sd", e_t_sd, "Pa");
+  add("E_secant_mean", e_s, "Pa");
+  add("E_secant_sd", e_s_sd, "Pa");
+  add("poisson_ratio", nu_m, "1");
+  metrics.push_back({{"name", "uniaxial_steps"}, {"value", total_steps}, {"unit", "1"}});
+  out["metrics"] = metrics;
   if (unconverged > 0) {  // every metric carries the mark, in the results database too
     out["unconverged_increments"] = unconverged;
     for (auto& metric : out["metrics"]) {
