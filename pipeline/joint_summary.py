@@ -41,9 +41,10 @@ def static_at(compress, stress):
     # the wave stresses are required points of the compression: one missing is a
     # mismatch of the two runs, and another stress's tangent would pass for this one's
     if p is None or abs(p["stress_Pa"] - stress) > 1e-3 * stress:
+        nearest = "none" if p is None else f"{p['stress_Pa']:g} Pa"
         raise ValueError(f"the compression has no point at the wave stress {stress:g} Pa "
-                         f"(nearest {None if p is None else p['stress_Pa']:g} Pa): the static "
-                         "and the wave runs come from different schedules")
+                         f"(nearest {nearest}): the static and the wave runs come from "
+                         "different schedules")
     inc = _nearest(compress.get("incremental", []), stress)
     if inc is not None and abs(inc["stress_Pa"] - stress) > 1e-3 * stress:
         inc = None

@@ -22,3 +22,8 @@ def test_a_wave_stress_the_compression_did_not_reach_is_refused():
     with pytest.raises(ValueError, match=r"no point at the wave stress 1.75e\+07 Pa \(nearest "
                                          r"2.5e\+07 Pa\)"):
         joint_summary.static_at(compress([1e6, 5e6, 25e6]), 17.5e6)
+
+
+def test_a_compression_without_points_is_refused_too():
+    with pytest.raises(ValueError, match=r"no point at the wave stress 5e\+06 Pa \(nearest none\)"):
+        joint_summary.static_at(compress([]), 5e6)
