@@ -30,9 +30,11 @@ waves:
 
 # Waves across the joint, small: a 20 x 120 mm specimen, two stresses, a 60 kHz pulse
 # (wavelength 70 mm, the paper's 280 mm scaled like the specimen), the reflected section
-# 30 mm below the joint. Not a physics result (the windows overlap the bottom echo).
+# 30 mm below the joint. Not a physics result: the windows overlap the bottom echo, which
+# extract-waves refuses unless told to keep the run (then each overlap is a warning).
 joint:
   enabled: true
+  allow_window_overlap: true
   width_m: 0.02
   height_m: 0.12
   cut: {height_fraction: 0.5}  # the paper's 0.82 leaves too little above the joint here

@@ -73,7 +73,8 @@ def joint_extract_static(config, frequency_Hz=None):
             "window_pre_s": j["window_pre_periods"] / f,
             "window_length_s": j["window_length_periods"] / f,
             "taper": j["taper"], "pad_factor": j["pad_factor"],
-            "f_max_Hz": j["f_max_Hz"] * f / j["frequency_Hz"]}
+            "f_max_Hz": j["f_max_Hz"] * f / j["frequency_Hz"],
+            "allow_window_overlap": j["allow_window_overlap"]}
 
 
 def joint_extract_params(static, joint_height_m, c_p):

@@ -130,7 +130,13 @@ int main(int argc, char** argv) {
     } else if (mode == "joint") {
       if (reference.empty()) throw bpm::InputError("mode \"joint\" needs --reference");
       const auto ref = bpm::load_traces(reference);
-      const auto w = bpm::extract_joint_waves(t, ref, bpm::JointWaveParams::from_json(j));
+      const auto w = [&] {
+        try {
+          return bpm::extract_joint_waves(t, ref, bpm::JointWaveParams::from_json(j));
+        } catch (const bpm::SimulationError& e) {  // a refusal names the traces it read
+          throw bpm::SimulationError("'" + traces + "': " + e.what());
+        }
+      }();
       bpm::write_json_atomically(out, bpm::to_json(w));
     } else if (mode == "reflection") {
       if (reference.empty()) throw bpm::InputError("mode \"reflection\" needs --reference");

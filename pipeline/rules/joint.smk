@@ -19,8 +19,8 @@
 # joint) that echo follows the reflected wave by 2 (h_joint - 0.135) / c_p: 79 us in the
 # paper's 600 mm specimen, less than the 15 kHz Ricker's own length (about 1.8 / f = 120 us),
 # so the echo falls inside the reflected window and K_R cannot be isolated. With 800 mm it is
-# 126 us and the windows are clean (extract-waves warns in waves.json of a window reaching the
-# next arrival). Set joint.height_m: 0.6 for the paper's geometry and its warning.
+# 126 us and the windows are clean (extract-waves refuses a window reaching the next arrival).
+# The paper's geometry: joint.height_m: 0.6 and allow_window_overlap: true (then a warning).
 # Included before database.smk, which ingests joint_run_files().
 import json
 import time

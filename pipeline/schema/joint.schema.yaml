@@ -109,8 +109,7 @@ properties:
     default: 15000
     maximum: 100000000.0
   amplitude_m_s:
-    description: Peak strip velocity (Eq. 10
-    0.1 MPa / (rho c_p)).: null
+    description: 'Peak strip velocity (Eq. 10: 0.1 MPa / (rho c_p)).'
     unit: m/s
     type: number
     exclusiveMinimum: 0
@@ -191,16 +190,14 @@ properties:
       max_rounds: 12
     $ref: joint_transition.schema.yaml
   window_pre_periods:
-    description: Extraction window start before the expected peak
-    in periods.: null
+    description: Extraction window start before the expected peak, in periods.
     unit: '1'
     type: number
     exclusiveMinimum: 0
     default: 0.9
     maximum: 100.0
   window_length_periods:
-    description: Extraction window length
-    in periods.: null
+    description: Extraction window length, in periods.
     unit: '1'
     type: number
     exclusiveMinimum: 0
@@ -227,6 +224,15 @@ properties:
     exclusiveMinimum: 0
     default: 60000
     maximum: 100000000.0
+  allow_window_overlap:
+    description: >
+      Keep an extraction whose window reaches the next arrival at its section (the
+      reflection's return, the bottom's echo), as a warning in waves.json. By default
+      extract-waves refuses it: the next pulse inside the window changes the spectrum the DDT
+      fits (docs/build.md#what-a-run-refuses-to-report). For specimens too short for their
+      wavelength, such as the quick study's or the paper's own 600 mm.
+    type: boolean
+    default: false
   band_fraction:
     description: 'fit-ddt band: |I| above this fraction of its maximum.'
     unit: '1'

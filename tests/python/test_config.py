@@ -44,6 +44,15 @@ def resolved(node, folder):
     return merged, target.parent
 
 
+# what a key's definition may hold: JSON Schema's words this schema uses, and its own
+# documentation words (unit, no_default_reason)
+SCHEMA_WORDS = {"description", "type", "default", "minimum", "maximum", "exclusiveMinimum",
+                "exclusiveMaximum", "enum", "items", "minItems", "minProperties", "maxItems", "uniqueItems",
+                "properties", "patternProperties", "additionalProperties", "required", "oneOf",
+                "anyOf", "allOf", "not", "const", "pattern", "minLength", "maxLength", "$ref",
+                "unit", "no_default_reason", "examples"}
+
+
 def test_schema_documents_every_key():
     schema = yaml.safe_load(open(SCHEMA))
     seen = []
@@ -55,6 +64,10 @@ def test_schema_documents_every_key():
             seen.append(key)
             where = f"{path}.{key}".lstrip(".")
             assert "description" in sub, f"{where} has no description"
+            # a key of the definition that no validator reads is a typo or a description
+            # broken across lines ("in periods.: null"), which YAML reads as a key
+            stray = set(sub) - SCHEMA_WORDS
+            assert not stray, f"{where} has keys no validator reads: {sorted(stray)}"
             # a key may go without a default only if the schema says why
             assert "default" in sub or "no_default_reason" in sub, f"{where} has no default"
             if sub.get("type") in ("number", "integer"):

@@ -123,8 +123,13 @@ TEST(JointDynamic, PulseCrossesTheJointAndExtractionAcceptsTheTraces) {
   wp.taper = 0.05;
   wp.pad_factor = 4;
   wp.f_max = 1e6;
+  // This specimen is too short for clean windows: the bottom's echo reaches
+  // the reflected section inside its window. Refused, unless kept on request.
+  EXPECT_THROW(bpm::extract_joint_waves(t, r.reference.traces, wp), bpm::SimulationError);
+  wp.allow_window_overlap = true;
   const auto w = bpm::extract_joint_waves(t, r.reference.traces, wp);
   EXPECT_FALSE(w.frequency.empty());
+  EXPECT_FALSE(w.diagnostics["warnings"].empty());
 }
 
 TEST(JointDynamic, ARestlessModelIsRefused) {

@@ -20,13 +20,25 @@ Case speed(const std::string& name, const std::function<double(double)>& shape,
 
 double pulse(double t) { return ricker(t - 2e-5); }
 
-// A joint run's sections at 0.01 (input), 0.02 (reflected) and 0.04 m
-// (transmitted) around a joint at 0.03 m, c_p = 5000 m/s: the transmitted
-// wave is T times the pulse, the reflected one R times it.
-bpm::Traces joint_traces(double T, double R) {
+// A joint run's sections around a joint, c_p = 5000 m/s: the transmitted
+// wave is T times the pulse, the reflected one R times it. The records have
+// no echo; extract-waves times the next arrivals from the geometry, with the
+// held bottom at 0 m.
+struct JointGeometry {
+  double input, reflected, transmitted, joint;  // m above the bottom
+};
+// Each window (60 us) ends before its next arrival: the input's 64 us after
+// the pulse (2 x 0.16 m), the reflected one's 64 us (2 x 0.16 m), the
+// transmitted one's 68 us (2 x 0.17 m).
+constexpr JointGeometry kClean{0.01, 0.16, 0.18, 0.17};
+// The reflected section 0.02 m above the bottom: the echo off the bottom
+// comes 8 us after the reflected wave, inside its window.
+constexpr JointGeometry kShort{0.01, 0.02, 0.04, 0.03};
+
+bpm::Traces joint_traces(double T, double R, const JointGeometry& g = kClean) {
   bpm::Traces t;
   t.dt = 1e-7;
-  const double c = 5000.0, heights[] = {0.01, 0.02, 0.04};
+  const double c = 5000.0, heights[] = {g.input, g.reflected, g.transmitted};
   for (std::size_t s = 0; s < 3; ++s) {
     const double h = heights[s];
     t.meta["sections"].push_back({{"height_m", h}, {"ball_ids", {s}}});
@@ -35,16 +47,16 @@ bpm::Traces joint_traces(double T, double R) {
     for (std::size_t n = 0; n < 2000; ++n) {
       const double time = t.dt * static_cast<double>(n);
       double v = (s == 2 ? T : 1.0) * pulse(time - h / c);
-      if (s == 1) v += R * pulse(time - (2 * 0.03 - h) / c);
+      if (s == 1) v += R * pulse(time - (2 * g.joint - h) / c);
       t.data.back()[n] = v;
     }
   }
   return t;
 }
 
-json joint_extract() {
+json joint_extract(const JointGeometry& g = kClean) {
   return {{"mode", "joint"},       {"input_section", 0},    {"reflected_section", 1},
-          {"transmitted_section", 2}, {"joint_height_m", 0.03}, {"c_p_m_s", 5000.0},
+          {"transmitted_section", 2}, {"joint_height_m", g.joint}, {"c_p_m_s", 5000.0},
           {"window_pre_s", 2e-5},  {"window_length_s", 6e-5}, {"taper", 0.05},
           {"pad_factor", 4},       {"f_max_Hz", 2e5}};
 }
@@ -54,6 +66,17 @@ std::string joint_waves(double T, double R) {
   const auto w = bpm::extract_joint_waves(joint_traces(T, R), joint_traces(1.0, 0.0),
                                           bpm::JointWaveParams::from_json(joint_extract()));
   return bpm::to_json(w).dump();
+}
+
+// extract-waves on a joint run whose reflected window holds the bottom's echo.
+Case window_reaches_next_arrival() {
+  return {"ExtractWindowReachesTheNextArrival", "extract-waves",
+          {{"x.json", text(joint_extract(kShort))},
+           {"run.trace", [] { return trace_bytes(joint_traces(0.7, 0.5, kShort)); }},
+           {"ref.trace", [] { return trace_bytes(joint_traces(1.0, 0.0, kShort)); }}},
+          "--params x.json --traces run.trace --reference ref.trace --out o.json", 3,
+          {"'run.trace': the input window reaches the next arrival by 52",
+           "set allow_window_overlap"}};
 }
 
 Case fit(const std::string& name, double T, double R, std::vector<std::string> needles) {
@@ -113,6 +136,7 @@ std::vector<Case> cases() {
            "is the reference the joint run itself?"}),
       fit("FitTransmissionAboveOne", 1.5, 0.5, {"DDT fit of K_T: none of the", "(first = 1.5)"}),
       fit("FitNoReflection", 0.7, 0.0, {"DDT fit of K_R: none of the", "(first = 0)"}),
+      window_reaches_next_arrival(),
   };
 }
 
@@ -143,6 +167,25 @@ TEST(UnsupportedCatalogueControls, GoodRecordsAreAnalysed) {
   const auto fit = json::parse(cli_test::read_text(dir.path / "d.json"));
   EXPECT_GT(fit["K_T_Pa_per_m"].get<double>(), 0.0);
   EXPECT_TRUE(std::isfinite(fit["K_R_Pa_per_m"].get<double>()));
+
+  // The short specimen's records, kept on request: each overlap is a warning.
+  auto keep = joint_extract(kShort);
+  keep["allow_window_overlap"] = true;
+  cli_test::write_text(dir.path / "k.json", keep.dump());
+  cli_test::write_text(dir.path / "run.trace", trace_bytes(joint_traces(0.7, 0.5, kShort)));
+  cli_test::write_text(dir.path / "ref.trace", trace_bytes(joint_traces(1.0, 0.0, kShort)));
+  const auto k = cli_test::run(
+      "extract-waves", "--params k.json --traces run.trace --reference ref.trace --out k_out.json",
+      dir.path);
+  ASSERT_EQ(k.rc, 0) << k.err;
+  const auto warnings = json::parse(cli_test::read_text(dir.path / "k_out.json"))["diagnostics"]["warnings"];
+  // every window: 8, 8 and 12 us to the next arrival, each 60 us long
+  ASSERT_EQ(warnings.size(), 3u) << warnings.dump();
+  const char* names[] = {"input", "reflected", "transmitted"};
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NE(warnings[i].get<std::string>().find(std::string("the ") + names[i] +
+                                                  " window reaches the next arrival"),
+              std::string::npos);
 }
 
 }  // namespace

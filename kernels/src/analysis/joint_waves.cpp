@@ -4,13 +4,16 @@
 #include <cmath>
 
 #include "bpm/analysis/signal.hpp"
+#include "bpm/core/params.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 
 JointWaveParams JointWaveParams::from_json(const json& j) {
   reject_unknown_keys(j, {"mode", "input_section", "reflected_section", "transmitted_section",
                           "joint_height_m", "c_p_m_s", "c_s_m_s", "window_pre_s",
-                          "window_length_s", "taper", "pad_factor", "f_max_Hz"},
+                          "window_length_s", "taper", "pad_factor", "f_max_Hz",
+                          "allow_window_overlap"},
                       "extract-waves (joint mode)");
   JointWaveParams p;
   p.input_section = static_cast<std::size_t>(require_integer(j, "input_section", 0, 1000));
@@ -30,6 +33,7 @@ JointWaveParams JointWaveParams::from_json(const json& j) {
   p.taper = require_number(j, "taper", 0.0, 1.0);
   p.pad_factor = static_cast<int>(require_integer(j, "pad_factor", 1, 64));
   p.f_max = require_positive(j, "f_max_Hz", 1e9);
+  p.allow_window_overlap = optional_bool(j, "allow_window_overlap", false);
   return p;
 }
 
@@ -179,9 +183,19 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
     const double end = win->t_start + joint.dt * static_cast<double>(n);
     const double margin = next[std::string(name) + "_s"].get<double>() - p.window_pre - end;
     margins[std::string(name) + "_s"] = margin;
-    if (margin < 0.0)
-      warnings.push_back(std::string("the ") + name + " window reaches the next arrival by " +
-                         std::to_string(-margin * 1e6) + " us");
+    if (margin >= 0.0) continue;
+    const std::string overlap = std::string("the ") + name + " window reaches the next arrival by " +
+                                std::to_string(-margin * 1e6) + " us";
+    // the next pulse inside the window changes the spectrum the DDT fits
+    // (docs/build.md#what-a-run-refuses-to-report)
+    if (!p.allow_window_overlap)
+      throw SimulationError(overlap + " (window " + number_text(win->t_start) + " to " +
+                            number_text(end) + " s, next arrival " +
+                            number_text(next[std::string(name) + "_s"].get<double>()) +
+                            " s); allowed: a window that ends window_pre_s before it. Raise the "
+                            "frequency, move the joint and the sections away from the held bottom, "
+                            "or set allow_window_overlap to keep the run as a warning");
+    warnings.push_back(overlap);
   }
   w.diagnostics = {{"expected_peak_s", {{"input", t_in}, {"reflected", t_R},
                                         {"transmitted", t_T}, {"incident_at_reflected", t_inc_R}}},

@@ -20,7 +20,8 @@
 // two spectra is their full delay.
 // The next arrival at each section is computed from the same travel times
 // (the reflection's return to the bottom section, the reflection's echo off
-// the rigid bottom strip); a window reaching it is a warning. The weak echo
+// the rigid bottom strip); a window reaching it is refused, or a warning
+// with allow_window_overlap. The weak echo
 // of the absorbing top strip inside the transmitted window is a note.
 #pragma once
 #include <complex>
@@ -42,6 +43,9 @@ struct JointWaveParams {
   int pad_factor;        // FFT length: next power of 2 >= pad_factor * window samples
   double f_max;          // Hz, highest frequency written
   bool shear = false;    // the speed is c_s ("c_s_m_s"): the traces must be of an S wave
+  // A window reaching the next arrival is refused unless this is set; then it
+  // is a warning in the diagnostics (quick studies whose specimen is too short).
+  bool allow_window_overlap = false;
   static JointWaveParams from_json(const json& j);  // keys of the "joint" mode
 };
 
