@@ -130,3 +130,24 @@ TEST(GenesisVessel, AStressStageThatRunsOutOfStepsStops) {
   EXPECT_THROW(bpm::detail::scale_radii_to_stress(scaled, 1e8, 1e-3, 0.7, 50, log),
                bpm::SimulationError);
 }
+
+// Step 1, the compaction, is a static stage too: out of steps above its
+// force ratio, it stops. Disks grown to overlap heavily do not settle to
+// 1e-12 in 50 steps; they do settle to 1e-2 (the genesis' ratio).
+TEST(GenesisVessel, ACompactionThatRunsOutOfStepsStops) {
+  auto v = random_disks();
+  for (double& r : v.r) r *= 1.6;
+  auto settled = v;
+  try {
+    v.cycle(50, 1e-12, 0.7, "compact");
+    ADD_FAILURE() << "an unsettled compaction returned";
+  } catch (const bpm::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("compact: the force ratio did not fall below 1e-12 in 50 "
+                                         "steps"),
+              std::string::npos)
+        << e.what();
+  }
+  const long steps = settled.cycle(200000, 1e-2, 0.7, "compact");
+  EXPECT_LT(settled.mean_force_ratio(), 1e-2);
+  EXPECT_GT(steps, 50);  // it did have to settle
+}

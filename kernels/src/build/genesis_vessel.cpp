@@ -5,7 +5,9 @@
 
 #include "bpm/core/local_damping.hpp"
 #include "bpm/core/neighbours.hpp"
+#include "bpm/core/params.hpp"
 #include "bpm/core/state.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm::detail {
 
@@ -152,9 +154,12 @@ long Vessel::cycle(long max_steps, double tol, double alpha, const char* label) 
     step(alpha);
     ++k;
     progress.update(k);
-    if (k % 50 == 0 && mean_force_ratio() < tol) break;
+    if (k % 50 == 0 && mean_force_ratio() < tol) return k;
   }
-  return k;
+  // a static stage that did not converge stops, here as in every other one
+  throw SimulationError(std::string(label) + ": the force ratio did not fall below " +
+                        number_text(tol) + " in " + std::to_string(max_steps) + " steps (ratio " +
+                        number_text(mean_force_ratio()) + ")");
 }
 
 std::vector<int> Vessel::contact_counts() const {

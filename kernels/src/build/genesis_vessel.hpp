@@ -26,8 +26,8 @@ struct Vessel {
 
   // One step with local damping `alpha`; radii may have changed before it.
   void step(double alpha);
-  // Steps until mean_force_ratio() < tol (checked every 50 steps) or
-  // max_steps; returns the number of steps taken.
+  // Steps until mean_force_ratio() < tol (checked every 50 steps); returns
+  // the number of steps taken. Throws SimulationError after max_steps.
   long cycle(long max_steps, double tol, double alpha, const char* label);
   // Mean |unbalanced force| over mean |contact force| (walls included).
   double mean_force_ratio() const;
