@@ -28,13 +28,12 @@ waves:
   # between sections 1 and 3 well away from both boundaries.
   sections_m: [0.004, 0.06, 0.10, 0.14, 0.15]
 
-# Waves across the joint, small: a 20 x 120 mm specimen, two stresses, a 60 kHz pulse
-# (wavelength 70 mm, the paper's 280 mm scaled like the specimen), the reflected section
-# 30 mm below the joint. Not a physics result: the windows overlap the bottom echo, which
-# extract-waves refuses unless told to keep the run (then each overlap is a warning).
+# Waves across the joint, small: a 20 x 120 mm specimen, two stresses, a 120 kHz pulse
+# (wavelength about 35 mm, 25 disks), the reflected section 15 mm below the joint. Each
+# window (1.8 periods, 15 us) then ends before its next arrival, as extract-waves requires:
+# the bottom's echo reaches the reflected section 22 us after the reflected wave.
 joint:
   enabled: true
-  allow_window_overlap: true
   width_m: 0.02
   height_m: 0.12
   cut: {height_fraction: 0.5}  # the paper's 0.82 leaves too little above the joint here
@@ -42,13 +41,13 @@ joint:
                 equilibrium_ratio: 1.0e-4, max_steps_per_increment: 200000, damping: 0.7,
                 probe_depth_m: 0.03}
   stresses_Pa: [5.0e+6, 2.5e+7]
-  frequency_Hz: 60000
-  frequency_series: {stresses_Pa: [2.5e+7], frequencies_Hz: [60000, 120000]}
+  frequency_Hz: 120000
+  frequency_series: {stresses_Pa: [2.5e+7], frequencies_Hz: [120000, 200000]}
   input_height_m: 0.003
-  reflected_offset_m: 0.03
+  reflected_offset_m: 0.015
   top_offset_m: 0.003
   snapshot_half_band_m: 0.006
-  f_max_Hz: 240000
+  f_max_Hz: 480000
 
 # The roughness study at the quick joint's size (`snakemake roughness`, the pipeline test):
 # two Hurst exponents, matched and shifted by half a ball diameter, two seeds.

@@ -230,7 +230,7 @@ properties:
       reflection's return, the bottom's echo), as a warning in waves.json. By default
       extract-waves refuses it: the next pulse inside the window changes the spectrum the DDT
       fits (docs/build.md#what-a-run-refuses-to-report). For specimens too short for their
-      wavelength, such as the quick study's or the paper's own 600 mm.
+      wavelength, such as the paper's own 600 mm.
     type: boolean
     default: false
   band_fraction:

@@ -44,7 +44,7 @@ struct JointWaveParams {
   double f_max;          // Hz, highest frequency written
   bool shear = false;    // the speed is c_s ("c_s_m_s"): the traces must be of an S wave
   // A window reaching the next arrival is refused unless this is set; then it
-  // is a warning in the diagnostics (quick studies whose specimen is too short).
+  // is a warning in the diagnostics (a specimen too short for its wavelength).
   bool allow_window_overlap = false;
   static JointWaveParams from_json(const json& j);  // keys of the "joint" mode
 };
