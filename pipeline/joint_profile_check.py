@@ -3,6 +3,8 @@ schema cannot express because they depend on the joint's width: the same limits 
 (kernels/src/build/joint_profile_params.cpp, docs/joint_profiles.md), refused before any rule runs."""
 import math
 
+from label_check import refuse_shared_labels
+
 
 def _fail(key, value, allowed):
     raise ValueError(f"joint.cut.{key} = {value} is outside the allowed range ({allowed})")
@@ -104,8 +106,4 @@ def check_roughness(config):
     # each joint's folder is named by its label (pipeline/roughness_params.py)
     for key, label in (("hurst", lambda v: f"{v:g}"), ("upper_offsets_m", lambda v: f"{v * 1e3:g}"),
                        ("seeds", str)):
-        names = [label(v) for v in r[key]]
-        twice = sorted({n for n in names if names.count(n) > 1})
-        if twice:
-            raise ValueError(f"roughness.{key} = {r[key]} names one joint twice ({twice[0]}); "
-                             "allowed: values that differ in their labels")
+        refuse_shared_labels(f"roughness.{key}", r[key], label)

@@ -271,12 +271,14 @@ def check_consistency(config):
         raise ValueError("packings: every packing is disabled (enabled: false)")
     if 2 * spec["radius_m"] > spec["width_m"]:
         raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
+    check_distinct_labels(config, stress_label, frequency_label)
     check_joint_profile(config)
     check_roughness(config)
     check_wave_timestep(config)
 
 
 from joint_profile_check import check_joint_profile, check_roughness  # noqa: E402
+from label_check import check_distinct_labels  # noqa: E402
 from timestep_check import check_wave_timestep  # noqa: E402
 
 # The joint stages' parameters live in joint_params.py, which reads packing_params above; they

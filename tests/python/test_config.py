@@ -47,10 +47,10 @@ def resolved(node, folder):
 # what a key's definition may hold: JSON Schema's words this schema uses, and its own
 # documentation words (unit, no_default_reason)
 SCHEMA_WORDS = {"description", "type", "default", "minimum", "maximum", "exclusiveMinimum",
-                "exclusiveMaximum", "enum", "items", "minItems", "minProperties", "maxItems", "uniqueItems",
-                "properties", "patternProperties", "additionalProperties", "required", "oneOf",
-                "anyOf", "allOf", "not", "const", "pattern", "minLength", "maxLength", "$ref",
-                "unit", "no_default_reason", "examples"}
+                "exclusiveMaximum", "enum", "items", "minItems", "minProperties", "maxItems",
+                "uniqueItems", "properties", "patternProperties", "additionalProperties",
+                "required", "oneOf", "anyOf", "allOf", "not", "const", "pattern", "minLength",
+                "maxLength", "$ref", "unit", "no_default_reason", "examples"}
 
 
 def test_schema_documents_every_key():
@@ -160,6 +160,39 @@ def test_unknown_packing_kind_is_rejected():
     config = paper_config()
     config["packings"]["rectangular"]["kind"] = "square"
     assert "kind" in rejection_message(config)
+
+
+def set_key(config, path, value):
+    node = config
+    for key in path[:-1]:
+        node = node.setdefault(key, {})
+    node[path[-1]] = value
+
+
+# Values named alike would share a state file or a run folder (pipeline/label_check.py).
+@pytest.mark.parametrize("path, value, named", [
+    (("joint", "stresses_Pa"), [1.0e6, 1.004e6, 5.0e6, 2.5e7, 1.2e8],
+     "joint.stresses_Pa = [1000000.0, 1004000.0, 5000000.0, 25000000.0, 120000000.0]: "
+     "1e+06 and 1.004e+06 share the name 1MPa"),
+    (("joint", "stresses_Pa"), [5.0e6, 5.0e6, 2.5e7, 1.2e8], "5e+06 and 5e+06 share the name 5MPa"),
+    (("joint", "compression", "required_Pa"), [2.5004e7],
+     "joint.compression.required_Pa (with joint.stresses_Pa)"),
+    (("waves", "frequencies_Hz"), [5000, 10000, 10000.001], "share the name 10kHz"),
+    (("joint", "frequency_series", "frequencies_Hz"), [8000, 15000, 15000.0001],
+     "joint.frequency_series.frequencies_Hz"),
+])
+def test_values_with_one_file_name_are_refused(path, value, named):
+    config = paper_config()
+    set_key(config, path, value)
+    with pytest.raises(ValueError) as caught:
+        study_params.check_consistency(config)
+    assert named in str(caught.value) and "allowed: values whose names differ" in str(caught.value)
+
+
+def test_a_wave_stress_may_also_be_required():
+    config = paper_config()
+    set_key(config, ("joint", "compression", "required_Pa"), [config["joint"]["stresses_Pa"][0]])
+    study_params.check_consistency(config)
 
 
 def test_cross_key_checks_name_the_key():

@@ -69,7 +69,7 @@ def test_width_dependent_limits_name_the_key(keys, fragment):
 def test_two_joints_with_one_label_are_refused(keys, key):
     with pytest.raises(ValueError) as caught:
         study_params.check_consistency(config_with(keys))
-    assert str(caught.value).startswith(key) and "names one joint twice" in str(caught.value)
+    assert str(caught.value).startswith(key) and "share the name" in str(caught.value)
 
 
 def test_each_joint_gets_its_own_profile_and_the_shared_schedule():

@@ -157,6 +157,12 @@ std::vector<Case> cases() {
                text({{"mode", "joint"}, {"joint", json::object()},
                      {"compression", with(joint_compression(), "required_balance_Pa", 0.0)}}),
                {"'required_balance_Pa' = 0", "(0, 5e+06]"}),
+      // 1 MPa and 1.004 MPa: 0.4 % apart (not merged), one state name
+      compress("CompressTwoStatesOfOneName",
+               text({{"mode", "joint"}, {"joint", json::object()},
+                     {"compression", with(joint_compression(), "required_Pa", {1.004e6, 5e6})}}),
+               {"stresses 1e+06 and 1.004e+06 Pa", "would both be saved as 1MPa.bin",
+                "allowed: points whose states' names differ"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
       compress("CompressNoLoad", text(with(uniaxial(), "stresses_Pa", {0.0})),

@@ -14,6 +14,13 @@
 
 namespace bpm {
 
+// The name of a state saved at `stress` (Pa): MPa to 0.01, as the pipeline's stress_label.
+static std::string state_name(double stress) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%gMPa.bin", std::round(stress / 1e4) / 100.0);
+  return name;
+}
+
 JointCompressParams JointCompressParams::from_json(const json& j) {
   reject_unknown_keys(j, {"stress_min_Pa", "stress_max_Pa", "n_increments", "required_Pa",
                           "equilibrium_ratio", "required_equilibrium_ratio",
@@ -36,6 +43,13 @@ JointCompressParams JointCompressParams::from_json(const json& j) {
   for (double s : p.stresses)
     if (merged.empty() || s > merged.back() * 1.001) merged.push_back(s);
   p.stresses = merged;
+  // each point's state is saved under its name: two alike would overwrite each other
+  for (std::size_t k = 1; k < p.stresses.size(); ++k)
+    if (state_name(p.stresses[k]) == state_name(p.stresses[k - 1]))
+      throw ParamError("the schedule's stresses " + number_text(p.stresses[k - 1]) + " and " +
+                       number_text(p.stresses[k]) + " Pa (stress_min_Pa, stress_max_Pa, "
+                       "n_increments, required_Pa) would both be saved as " +
+                       state_name(p.stresses[k]) + "; allowed: points whose states' names differ");
   p.relax.ratio = require_positive(j, "equilibrium_ratio", 0.1);
   p.required_ratio = j.contains("required_equilibrium_ratio")
                          ? require_number(j, "required_equilibrium_ratio", 1e-9, p.relax.ratio)
@@ -230,9 +244,7 @@ json run_joint_compression(Model& m, const json& j, const std::string& out_dir,
   const auto cp = JointCompressParams::from_json(j.at("compression"));
   const auto jp = JointParams::from_json(j.at("joint"), m);
   auto state_path = [&](const char* sub, double stress) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/%gMPa.bin", std::round(stress / 1e4) / 100.0);
-    return out_dir + sub + name;
+    return out_dir + sub + "/" + state_name(stress);
   };
   Model intact = m;
   json cut = cut_joint(m, jp);
