@@ -175,6 +175,13 @@ std::vector<Case> cases() {
              {"missing parameter 'duration_s'"}),
       inject("InjectWrongType", text(with(inject_params(), "record_every", "2")),
              {"'record_every' = \"2\" is not a number"}),
+      // steps and samples the run could not hold: refused before any allocation
+      inject("InjectTooManySteps", text(with(inject_params(), "dt_s", 1e-300)),
+             {"'duration_s' = 2e-06 s and 'dt_s' = 1e-300 s make 2e+294 steps",
+              "allowed: at most 1e+08 steps and 1e+07 samples"}),
+      inject("InjectTooManySamples",
+             text(with(with(inject_params(), "duration_s", 1.0), "record_every", 1)),
+             {"make 2e+07 steps and, at 'record_every' = 1, 2e+07 samples a channel"}),
       inject("InjectOutOfRange", text(with(inject_params(), "amplitude_m_s", 1000.0)),
              {"'amplitude_m_s' = 1000", "(0, 100]"}),
       inject("InjectNotAnInteger", text(with(inject_params(), "probes_per_section", 2.5)),

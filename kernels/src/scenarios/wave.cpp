@@ -148,6 +148,17 @@ struct StillnessCheck {
 
 }  // namespace
 
+void require_run_length(double duration_s, double dt_s, int record_every) {
+  constexpr double kMaxSteps = 1e8, kMaxSamples = 1e7;
+  const double steps = std::ceil(duration_s / dt_s), samples = steps / record_every;
+  if (steps > kMaxSteps || samples > kMaxSamples)
+    throw ParamError("parameters 'duration_s' = " + number_text(duration_s) + " s and 'dt_s' = " +
+                     number_text(dt_s) + " s make " + number_text(steps) + " steps and, at " +
+                     "'record_every' = " + std::to_string(record_every) + ", " +
+                     number_text(samples) + " samples a channel; allowed: at most " +
+                     number_text(kMaxSteps) + " steps and " + number_text(kMaxSamples) + " samples");
+}
+
 Traces run_wave_test(Model& m, const WaveTestParams& w, bool show_progress) {
   const Probes probes = choose_probes(m, w.sections, w.probes_per_section);
   StepSettings s{.dt = w.dt};

@@ -43,6 +43,12 @@ struct WaveTestParams {
 // The keys every wave run reads alike (the resolution test here, the joint
 // run of joint_dynamic.hpp): the Ricker pulse, the step and duration, the
 // probes, the top's dashpot speeds and the record interval.
+//
+// A run of more than 1e8 steps (hours for the studies' 10^4), or of more than
+// 1e7 samples a channel (its traces alone gigabytes), is bad input: refused
+// naming duration_s, dt_s and record_every, instead of failing to allocate.
+void require_run_length(double duration_s, double dt_s, int record_every);
+
 template <class Run>
 void read_wave_run_keys(const json& j, Run& p) {
   p.frequency = require_positive(j, "frequency_Hz", 1e8);
@@ -54,6 +60,7 @@ void read_wave_run_keys(const json& j, Run& p) {
   p.absorb_cp = require_positive(j, "absorb_cp_m_s", 1e5);
   p.absorb_cs = require_number(j, "absorb_cs_m_s", 0.0, 1e5);
   p.record_every = static_cast<int>(require_integer(j, "record_every", 1, 1000000));
+  require_run_length(p.duration, p.dt, p.record_every);
 }
 
 // Probe balls: for each section, `per_section` balls nearest to points
