@@ -163,6 +163,12 @@ std::vector<Case> cases() {
                      {"compression", with(joint_compression(), "required_Pa", {1.004e6, 5e6})}}),
                {"stresses 1e+06 and 1.004e+06 Pa", "would both be saved as 1MPa.bin",
                 "allowed: points whose states' names differ"}),
+      // a value just past its bound is printed in full, not rounded onto the bound
+      compress("CompressJustAboveTheBound", text(with(uniaxial(), "damping", 0.9900001)),
+               {"'damping' = 0.9900001 is out of range [0, 0.99]"}),
+      compress("CompressJustOffAnInteger",
+               text(with(uniaxial(), "max_steps_per_increment", 1000.0000001)),
+               {"'max_steps_per_increment' = 1000.0000001 must be an integer in [100, 100000000]"}),
       compress("CompressListEntryOutOfRange", text(with(uniaxial(), "stresses_Pa", {-1.0})),
                {"'stresses_Pa[0]' = -1", "[0, 1e+10]"}),
       compress("CompressNoLoad", text(with(uniaxial(), "stresses_Pa", {0.0})),

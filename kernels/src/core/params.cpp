@@ -1,6 +1,8 @@
 #include "bpm/core/params.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -8,9 +10,8 @@
 namespace bpm {
 
 static std::string range_text(double lo, double hi, bool open_lo) {
-  std::ostringstream s;
-  s << (open_lo ? "(" : "[") << lo << ", " << hi << (std::isinf(hi) ? ")" : "]");
-  return s.str();
+  return (open_lo ? "(" : "[") + exact_number_text(lo) + ", " + exact_number_text(hi) +
+         (std::isinf(hi) ? ")" : "]");
 }
 
 static double number_of(const json& j, const std::string& key) {
@@ -26,7 +27,8 @@ double require_number(const json& j, const std::string& key, double lo, double h
   const double v = number_of(j, key);
   if (!(v >= lo && v <= hi)) {
     std::ostringstream s;
-    s << "parameter '" << key << "' = " << v << " is out of range " << range_text(lo, hi, false);
+    s << "parameter '" << key << "' = " << exact_number_text(v) << " is out of range "
+      << range_text(lo, hi, false);
     throw ParamError(s.str());
   }
   return v;
@@ -36,7 +38,8 @@ double require_positive(const json& j, const std::string& key, double hi) {
   const double v = number_of(j, key);
   if (!(v > 0.0 && v <= hi)) {
     std::ostringstream s;
-    s << "parameter '" << key << "' = " << v << " is out of range " << range_text(0.0, hi, true);
+    s << "parameter '" << key << "' = " << exact_number_text(v) << " is out of range "
+      << range_text(0.0, hi, true);
     throw ParamError(s.str());
   }
   return v;
@@ -46,7 +49,8 @@ double require_open(const json& j, const std::string& key, double lo, double hi)
   const double v = number_of(j, key);
   if (!(v > lo && v < hi)) {
     std::ostringstream s;
-    s << "parameter '" << key << "' = " << v << " is out of range (" << lo << ", " << hi << ")";
+    s << "parameter '" << key << "' = " << exact_number_text(v) << " is out of range ("
+      << exact_number_text(lo) << ", " << exact_number_text(hi) << ")";
     throw ParamError(s.str());
   }
   return v;
@@ -56,7 +60,8 @@ long long require_integer(const json& j, const std::string& key, long long lo, l
   const double v = number_of(j, key);
   if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
     std::ostringstream s;
-    s << "parameter '" << key << "' = " << v << " must be an integer in [" << lo << ", " << hi << "]";
+    s << "parameter '" << key << "' = " << exact_number_text(v) << " must be an integer in [" << lo
+      << ", " << hi << "]";
     throw ParamError(s.str());
   }
   return static_cast<long long>(v);
@@ -125,6 +130,15 @@ std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+std::string exact_number_text(double v) {
+  char text[32];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (!std::isfinite(v) || std::strtod(text, nullptr) == v) break;
+  }
+  return text;
 }
 
 }  // namespace bpm

@@ -18,7 +18,7 @@ UniaxialParams UniaxialParams::from_json(const json& j) {
   for (std::size_t k = 1; k < p.stresses.size(); ++k)
     if (!(p.stresses[k] > p.stresses[k - 1]))
       throw ParamError("parameter 'stresses_Pa' must increase: entry " + std::to_string(k) +
-                       " = " + std::to_string(p.stresses[k]) + " Pa is not above the one before");
+                       " = " + exact_number_text(p.stresses[k]) + " Pa is not above the one before");
   // E and nu are ratios to the strain of a load: a schedule without one measures neither
   if (p.stresses.empty() || !(p.stresses.back() > 0.0))
     throw ParamError("parameter 'stresses_Pa' has no stress above 0 Pa (allowed: increasing "

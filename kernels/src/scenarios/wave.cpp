@@ -25,7 +25,7 @@ WaveTestParams WaveTestParams::from_json(const json& j) {
   for (std::size_t k = 1; k < w.sections.size(); ++k)
     if (!(w.sections[k] > w.sections[k - 1]))
       throw ParamError("parameter 'sections_m' must increase: entry " + std::to_string(k) + " = " +
-                       number_text(w.sections[k]) + " m is not above the one before");
+                       exact_number_text(w.sections[k]) + " m is not above the one before");
   w.polarization = polarization_from_json(j);
   return w;
 }

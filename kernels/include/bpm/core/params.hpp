@@ -57,5 +57,9 @@ std::vector<std::string> keys_and(std::vector<std::string> own, const Keys& law_
 json read_json_file(const std::string& path);
 // A number as a message shows it: shortest form, 0.087 not 0.087000.
 std::string number_text(double v);
+// The shortest %g text that reads back as v (6 to 17 digits): for the value
+// and the bounds of a refusal, which must not print 0.9900001 as 0.99 beside
+// a bound of 0.99.
+std::string exact_number_text(double v);
 
 }  // namespace bpm
