@@ -62,12 +62,14 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double steps = std::ceil(w.duration / w.dt);
     const double ns = 1e9 * wall / (steps * static_cast<double>(model.particles.size()));
-    bpm::save_traces(files.traces, t);
-    bpm::write_json_atomically(summary, {
-        {"n_particles", model.particles.size()}, {"steps", steps}, {"wall_time_s", wall},
-        {"metrics", {{{"name", "wall_time"}, {"value", wall}, {"unit", "s"}},
-                     {{"name", "ns_per_particle_step"}, {"value", ns}, {"unit", "ns"}},
-                     {{"name", "pre_arrival_motion"}, {"value", t.meta["pre_arrival_motion"]},
-                      {"unit", "1"}}}}});
+    bpm::all_or_none({&files.traces, &summary}, [&] {
+      bpm::save_traces(files.traces, t);
+      bpm::write_json_atomically(summary, {
+          {"n_particles", model.particles.size()}, {"steps", steps}, {"wall_time_s", wall},
+          {"metrics", {{{"name", "wall_time"}, {"value", wall}, {"unit", "s"}},
+                       {{"name", "ns_per_particle_step"}, {"value", ns}, {"unit", "ns"}},
+                       {{"name", "pre_arrival_motion"}, {"value", t.meta["pre_arrival_motion"]},
+                        {"unit", "1"}}}}});
+    });
   });
 }

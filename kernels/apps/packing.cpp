@@ -85,7 +85,9 @@ int main(int argc, char** argv) {
     }
     auto built = build(j);
     check_wave_timestep(built, wave_dt, params);
-    bpm::save_state(out, built.model);
-    bpm::write_json_atomically(report, built.report);
+    bpm::all_or_none({&out, &report}, [&] {
+      bpm::save_state(out, built.model);
+      bpm::write_json_atomically(report, built.report);
+    });
   });
 }

@@ -103,3 +103,11 @@ TEST_F(CliBadInput, PackingUnreadableParameterFile) {
 }
 
 // dynamic-inject
+
+// A report that cannot be written takes back the state written before it:
+// a run leaves all its outputs or none (bpm::all_or_none).
+TEST_F(CliBadInput, PackingWhoseReportFailsLeavesNoState) {
+  input("p.json", packing_params());
+  expect_bad_input("packing", "--params p.json --out out.state --report nodir/report.json",
+                   {"cannot write 'nodir/report.json'", "No such file or directory"});
+}

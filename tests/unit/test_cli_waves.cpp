@@ -151,3 +151,19 @@ TEST_F(CliBadInput, MissingCommandLineOption) {
   EXPECT_NE(r.err.find("--report"), std::string::npos) << r.err;
   EXPECT_EQ(listing(dir.path), before);
 }
+
+// A summary that cannot be written takes back the traces written before it.
+// The run itself went through, so its progress lines precede the error.
+TEST_F(CliBadInput, InjectWhoseSummaryFailsLeavesNoTraces) {
+  input("w.json", inject_params());
+  input("in.state", good_state());
+  const auto before = listing(dir.path);
+  const auto r = run("dynamic-inject",
+                     "--params w.json --state in.state --traces out.trace --summary nodir/s.json",
+                     dir.path);
+  EXPECT_EQ(r.rc, 2);
+  const auto last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+  EXPECT_EQ(last.rfind("dynamic-inject: error: cannot write 'nodir/s.json'", 0), 0u) << r.err;
+  EXPECT_NE(last.find("No such file or directory"), std::string::npos) << r.err;
+  EXPECT_EQ(listing(dir.path), before) << "the traces were left behind";
+}

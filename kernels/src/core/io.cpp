@@ -1,5 +1,6 @@
 #include "bpm/core/io.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -130,7 +131,9 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + tmp + "'");
+    if (!out)  // the path the caller asked for, and why (errno of the failed open)
+      throw InputError("cannot write '" + path + "' (through '" + tmp + "'): " +
+                       std::strerror(errno));
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) {

@@ -96,7 +96,9 @@ json run_joint_inject_job(const json& params, const JointInjectFiles& f) {
   // From the joint run's settled state on, the run writes its files one by
   // one: a stop, a refusal of the shared record or a failed write takes back
   // every file of the run, so that none is left from a run that did not finish.
-  try {
+  json summary;
+  all_or_none({&f.settled_joint, &f.settled_reference, &f.traces, &f.reference_traces,
+               &f.snapshots, &f.summary}, [&] {
     auto joint_run = run_joint_inject(jointed, p, probes, {}, snap_times, true,
                                       {f.from_settled, f.settled_joint});
     auto ref_run = reference_run(intact, p, probes, joint_run, hj, f);
@@ -107,16 +109,10 @@ json run_joint_inject_job(const json& params, const JointInjectFiles& f) {
                                         {"frequency_Hz", p.frequency},
                                         {"amplitude_m_s", p.amplitude},
                                         {"snapshots", joint_run.snapshots}});
-    const json summary = joint_summary(p, jointed, intact, hj, joint_run, ref_run);
+    summary = joint_summary(p, jointed, intact, hj, joint_run, ref_run);
     if (!f.summary.empty()) write_json_atomically(f.summary, summary);
-    return summary;
-  } catch (...) {
-    std::error_code ec;
-    for (const auto* path : {&f.settled_joint, &f.settled_reference, &f.traces,
-                             &f.reference_traces, &f.snapshots, &f.summary})
-      if (!path->empty()) std::filesystem::remove(*path, ec);
-    throw;
-  }
+  });
+  return summary;
 }
 
 }  // namespace bpm

@@ -17,6 +17,8 @@
 // Every file is written to a temporary name and renamed, so a failed run
 // leaves no partial artefact.
 #pragma once
+#include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,21 @@ Traces load_traces(const std::string& path);
 // Writes bytes to `path` through a temporary file and a rename.
 void write_file_atomically(const std::string& path, const std::string& bytes);
 void write_json_atomically(const std::string& path, const json& j);
+
+// Runs `write`, which writes the files `paths` one after another; if it
+// throws, every one of them is removed: a run leaves all its outputs or none
+// (a report that fails after its state was written takes the state back).
+template <class Write>
+void all_or_none(std::initializer_list<const std::string*> paths, Write&& write) {
+  try {
+    write();
+  } catch (...) {
+    std::error_code ec;
+    for (const auto* path : paths)
+      if (!path->empty()) std::filesystem::remove(*path, ec);
+    throw;
+  }
+}
 
 std::uint64_t fnv1a64(const void* data, std::size_t n);
 
