@@ -40,11 +40,17 @@ bpm::json analyse(const bpm::Traces& t, const bpm::json& j, const std::string& p
   const auto ref = static_cast<std::size_t>(bpm::require_integer(j, "reference_section", 0, nmax));
   if (!j.contains("speed_sections") || !j["speed_sections"].is_array() ||
       j["speed_sections"].size() != 2)
-    throw bpm::ParamError("parameter 'speed_sections' must be a list of two section indices");
-  const bpm::json pair{{"a", j["speed_sections"][0]}, {"b", j["speed_sections"][1]}};
-  const auto a = static_cast<std::size_t>(bpm::require_integer(pair, "a", 0, nmax));
-  const auto b = static_cast<std::size_t>(bpm::require_integer(pair, "b", 0, nmax));
-  if (a == b) throw bpm::ParamError("parameter 'speed_sections' needs two different sections");
+    throw bpm::ParamError("parameter 'speed_sections' = " +
+                          (j.contains("speed_sections") ? j["speed_sections"].dump() : "(missing)") +
+                          " must be a list of two section indices in [0, " +
+                          std::to_string(nmax) + "]");
+  const bpm::json pair{{"speed_sections[0]", j["speed_sections"][0]},
+                       {"speed_sections[1]", j["speed_sections"][1]}};
+  const auto a = static_cast<std::size_t>(bpm::require_integer(pair, "speed_sections[0]", 0, nmax));
+  const auto b = static_cast<std::size_t>(bpm::require_integer(pair, "speed_sections[1]", 0, nmax));
+  if (a == b)
+    throw bpm::ParamError("parameter 'speed_sections' = " + j["speed_sections"].dump() +
+                          " needs two different sections");
 
   std::vector<double> heights, probes, t_peak, t_xcorr, amp, ratio;
   // the wave's motion: vy for a P wave, vx for an S wave (the traces' polarization)
@@ -135,6 +141,10 @@ int main(int argc, char** argv) {
           return bpm::extract_joint_waves(t, ref, bpm::JointWaveParams::from_json(j));
         } catch (const bpm::SimulationError& e) {  // a refusal names the traces it read
           throw bpm::SimulationError("'" + traces + "': " + e.what());
+        } catch (const bpm::ParamError&) {
+          throw;  // named by the params file (app_main)
+        } catch (const bpm::InputError& e) {
+          throw bpm::InputError("'" + traces + "': " + e.what());
         }
       }();
       bpm::write_json_atomically(out, bpm::to_json(w));

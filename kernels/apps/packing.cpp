@@ -38,7 +38,11 @@ Built interface_lattice(const bpm::LatticeParams& lp, const bpm::json& j) {
 }
 
 Built build(const bpm::json& j) {
-  if (bpm::require_string(j, "kind") == "bpm") {
+  const std::string kind = bpm::require_string(j, "kind");
+  if (kind != "bpm" && kind != "rectangular" && kind != "hexagonal")
+    throw bpm::ParamError("parameter 'kind' = \"" + kind +
+                          "\" is not one of bpm, rectangular, hexagonal");
+  if (kind == "bpm") {
     bpm::GenesisLog log;
     auto model = bpm::build_bpm(bpm::GenesisParams::from_json(j), &log, true);
     auto report = bpm::bpm_packing_report(model, log);

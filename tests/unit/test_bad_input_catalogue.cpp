@@ -128,7 +128,7 @@ std::vector<Case> cases() {
               {"'height_m' = \"Infinity\" is not a number"}),
       packing("PackingUnknownKey", with(p, "kn_N_m", 1.0), {"unknown parameter 'kn_N_m'", "allowed:"}),
       packing("PackingBadKind", with(p, "kind", "square"),
-              {"'kind' = \"square\"", "rectangular, hexagonal"}),
+              {"'kind' = \"square\"", "bpm, rectangular, hexagonal"}),
       // the waves' timestep, checked against the packing as soon as it is built
       packing("PackingWaveTimestepAboveCritical", with(p, "wave_dt_s", 1e-6),
               {"p.json", "'wave_dt_s' = 1e-06", "critical wave timestep", "allowed range (0, "}),
@@ -231,7 +231,7 @@ std::vector<Case> cases() {
       extract("ExtractBadMode", text(with(extract_params(), "mode", "fast")),
               {"'mode' = \"fast\"", "speed, joint, reflection"}),
       extract("ExtractSpeedSectionsNotAPair", text(with(extract_params(), "speed_sections", 1)),
-              {"'speed_sections' must be a list of two section indices"}),
+              {"'speed_sections' = 1 must be a list of two section indices in [0, 1]"}),
       extract("ExtractJointTaperOutOfRange", text(with(joint_extract(), "taper", 2.0)),
               {"'taper' = 2", "[0, 1]"}),
       extract("ExtractJointBothWaveSpeeds", text(with(joint_extract(), "c_s_m_s", 3000.0)),

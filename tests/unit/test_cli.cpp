@@ -76,7 +76,7 @@ TEST_F(CliBadInput, PackingUnknownKey) {
 TEST_F(CliBadInput, PackingBadKindAndType) {
   auto j = packing_params();
   j["kind"] = "square";
-  packing_with(j, {"'kind'", "square", "rectangular, hexagonal"});
+  packing_with(j, {"'kind'", "square", "bpm, rectangular, hexagonal"});
   j = packing_params();
   j["friction"] = "0.5";
   packing_with(j, {"'friction'", "\"0.5\"", "not a number"});

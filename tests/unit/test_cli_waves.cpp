@@ -33,7 +33,7 @@ TEST_F(CliBadInput, InjectOutOfRangeParameters) {
 TEST_F(CliBadInput, InjectSectionAboveTheSpecimen) {
   auto j = inject_params();
   j["sections_m"] = {0.004, 0.07};  // the specimen is 0.05 m high
-  inject_with(j, {"section", "0.07", "above the specimen", "height"});
+  inject_with(j, {"'sections_m[1]' = 0.07 m lies above the specimen: allowed [0, "});
 }
 
 TEST_F(CliBadInput, InjectUnknownKey) {
@@ -108,9 +108,9 @@ TEST_F(CliBadInput, ExtractOutOfRangeSection) {
   extract_with(j, {"'reference_section'", "5", "[0, 1]"});
   j = extract_params();
   j["speed_sections"] = {0, 3};
-  extract_with(j, {"3", "[0, 1]"});
+  extract_with(j, {"'speed_sections[1]' = 3", "[0, 1]"});
   j["speed_sections"] = {1, 1};
-  extract_with(j, {"'speed_sections'", "two different sections"});
+  extract_with(j, {"'speed_sections' = [1,1]", "two different sections"});
 }
 
 TEST_F(CliBadInput, ExtractMissingAndUnknownKeys) {

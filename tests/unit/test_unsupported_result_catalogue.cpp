@@ -2,6 +2,7 @@
 // files whose records hold no arrival, peak at an end of the record or are
 // too short (extract-waves), and joint spectra in which no joint is seen
 // (fit-ddt). Exit 3, one line "<exe>: stopped: " naming the file and why.
+// Beside them, joint-mode parameters the traces cannot meet: bad input, exit 2.
 // Two runs on good records show that the same tools accept what they should.
 #include "bpm/analysis/joint_waves.hpp"
 #include "catalogue_helpers.hpp"
@@ -66,6 +67,20 @@ std::string joint_waves(double T, double R) {
   const auto w = bpm::extract_joint_waves(joint_traces(T, R), joint_traces(1.0, 0.0),
                                           bpm::JointWaveParams::from_json(joint_extract()));
   return bpm::to_json(w).dump();
+}
+
+// extract-waves mode joint given parameters its traces cannot meet: bad input
+// (exit 2), named by the traces and the key.
+Case joint_extract_with(const std::string& name, const std::string& key, const json& value,
+                        std::vector<std::string> needles) {
+  auto params = joint_extract();
+  params[key] = value;
+  return {name, "extract-waves",
+          {{"x.json", text(params)},
+           {"run.trace", [] { return trace_bytes(joint_traces(0.7, 0.5)); }},
+           {"ref.trace", [] { return trace_bytes(joint_traces(1.0, 0.0)); }}},
+          "--params x.json --traces run.trace --reference ref.trace --out o.json", 2,
+          std::move(needles)};
 }
 
 // extract-waves on a joint run whose reflected window holds the bottom's echo.
@@ -137,6 +152,14 @@ std::vector<Case> cases() {
       fit("FitTransmissionAboveOne", 1.5, 0.5, {"DDT fit of K_T: none of the", "(first = 1.5)"}),
       fit("FitNoReflection", 0.7, 0.0, {"DDT fit of K_R: none of the", "(first = 0)"}),
       window_reaches_next_arrival(),
+      joint_extract_with("ExtractJointSectionOutOfRange", "input_section", 5,
+                         {"'run.trace': parameter 'input_section' = 5 is out of range [0, 2]: "
+                          "the traces hold 3 sections"}),
+      joint_extract_with("ExtractJointAboveTheTransmittedSection", "joint_height_m", 0.5,
+                         {"'run.trace': sections must be ordered", "'joint_height_m' = 0.5 m"}),
+      joint_extract_with("ExtractJointWindowTooShort", "window_length_s", 5e-7,
+                         {"x.json: parameter 'window_length_s' = 5e-07 s spans 5 samples",
+                          "at least 8 samples"}),
   };
 }
 

@@ -48,12 +48,15 @@ Window window_at(const Traces& t, double t_from, double length, const char* what
   Window w;
   w.n = static_cast<std::size_t>(std::llround(length / t.dt));
   const long long s = std::llround((t_from - t.t0) / t.dt);
-  if (w.n < 8) throw ParamError("parameter 'window_length_s' spans fewer than 8 samples");
+  if (w.n < 8)
+    throw ParamError("parameter 'window_length_s' = " + exact_number_text(length) + " s spans " +
+                     std::to_string(w.n) + " samples of " + number_text(t.dt) +
+                     " s; allowed: at least 8 samples (" + number_text(8 * t.dt) + " s)");
   if (s < 0 || static_cast<std::size_t>(s) + w.n > t.samples())
-    throw InputError(std::string("the ") + what + " window [" + std::to_string(t_from) + ", " +
-                     std::to_string(t_from + length) + "] s lies outside the record [" +
-                     std::to_string(t.t0) + ", " +
-                     std::to_string(t.t0 + t.dt * static_cast<double>(t.samples())) + "] s");
+    throw InputError(std::string("the ") + what + " window [" + number_text(t_from) + ", " +
+                     number_text(t_from + length) + "] s (from window_pre_s, window_length_s and "
+                     "the wave speed) lies outside the record [" + number_text(t.t0) + ", " +
+                     number_text(t.t0 + t.dt * static_cast<double>(t.samples())) + "] s");
   w.first = static_cast<std::size_t>(s);
   w.t_start = t.t0 + t.dt * static_cast<double>(w.first);
   return w;
@@ -64,10 +67,14 @@ Window window_at(const Traces& t, double t_from, double length, const char* what
 JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
                                const JointWaveParams& p) {
   const std::size_t n_sec = section_count(joint);
-  for (auto k : {p.input_section, p.reflected_section, p.transmitted_section})
+  const std::pair<const char*, std::size_t> indices[] = {{"input_section", p.input_section},
+                                                         {"reflected_section", p.reflected_section},
+                                                         {"transmitted_section", p.transmitted_section}};
+  for (const auto& [key, k] : indices)
     if (k >= n_sec)
-      throw InputError("section index " + std::to_string(k) + " out of range (" +
-                       std::to_string(n_sec) + " sections)");
+      throw InputError(std::string("parameter '") + key + "' = " + std::to_string(k) +
+                       " is out of range [0, " + std::to_string(n_sec - 1) + "]: the traces hold " +
+                       std::to_string(n_sec) + " sections");
   if (section_count(reference) != n_sec || reference.dt != joint.dt ||
       reference.t0 != joint.t0 || reference.samples() != joint.samples())
     throw InputError("the reference traces do not have the joint run's sections and sampling");
@@ -84,7 +91,11 @@ JointWaves extract_joint_waves(const Traces& joint, const Traces& reference,
   w.c_p = p.c_p;
   w.dt = joint.dt;
   if (!(w.h_input < w.h_reflected && w.h_reflected < w.h_joint && w.h_joint < w.h_transmitted))
-    throw InputError("sections must be ordered input < reflected < joint < transmitted in height");
+    throw InputError("sections must be ordered input < reflected < joint < transmitted in "
+                     "height: input " + number_text(w.h_input) + " m, reflected " +
+                     number_text(w.h_reflected) + " m, 'joint_height_m' = " +
+                     exact_number_text(w.h_joint) + " m, transmitted " +
+                     number_text(w.h_transmitted) + " m");
 
   // the wave's motion: vy for a P wave, vx for an S wave (the traces' polarization)
   const std::string motion = wave_motion(joint);

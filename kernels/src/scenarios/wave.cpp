@@ -45,8 +45,9 @@ Probes choose_probes(const Model& m, const std::vector<double>& heights, int per
   pr.heights = heights;
   for (double h : heights) {
     if (h > b.height())
-      throw ParamError("section at " + std::to_string(h) + " m lies above the specimen (height " +
-                       std::to_string(b.height()) + " m)");
+      throw ParamError("parameter 'sections_m[" + std::to_string(pr.balls.size()) + "]' = " +
+                       exact_number_text(h) + " m lies above the specimen: allowed [0, " +
+                       exact_number_text(b.height()) + "] m, the height of its ball centres");
     std::vector<std::uint32_t> row;
     for (int k = 0; k < per_section; ++k) {
       const double tx = b.xmin + b.width() * (k + 0.5) / per_section, ty = b.ymin + h;
