@@ -244,16 +244,18 @@ def check_consistency(config):
     if any(not b > a for a, b in zip(sections, sections[1:])):  # a repeat has no travel time
         raise ValueError(f"waves.sections_m = {list(sections)} must be strictly ascending")
     if sections[-1] >= spec["height_m"] - spec["strip_depth_m"]:
-        raise ValueError("waves.sections_m: top section must lie below the top strip "
-                         f"(height_m - strip_depth_m = {spec['height_m'] - spec['strip_depth_m']})")
+        raise ValueError(f"waves.sections_m: the top section {sections[-1]} m must lie below the top "
+                         "strip: allowed below specimen.height_m - specimen.strip_depth_m = "
+                         f"{spec['height_m'] - spec['strip_depth_m']:g} m")
     for key in ("speed_sections", "reference_section"):
         value = w[key]
         for index in (value if isinstance(value, list) else [value]):
             if index >= len(sections):
-                raise ValueError(f"waves.{key}: section index {index} out of range "
-                                 f"({len(sections)} sections)")
+                raise ValueError(f"waves.{key} = {value}: section index {index} is out of range "
+                                 f"[0, {len(sections) - 1}] (waves.sections_m has {len(sections)})")
     if w["speed_sections"][0] == w["speed_sections"][1]:
-        raise ValueError("waves.speed_sections must name two different sections")
+        raise ValueError(f"waves.speed_sections = {w['speed_sections']} must name two different "
+                         "sections")
     for case, pack in config["packings"].items():
         if pack["kind"] == "bpm":
             for key in bpm_genesis_keys(pack) + ("c_p_guess_m_s", "c_s_guess_m_s"):
@@ -270,14 +272,17 @@ def check_consistency(config):
     if not enabled_cases(config):
         raise ValueError("packings: every packing is disabled (enabled: false)")
     if 2 * spec["radius_m"] > spec["width_m"]:
-        raise ValueError("specimen.radius_m: disk is wider than specimen.width_m")
+        raise ValueError(f"specimen.radius_m = {spec['radius_m']} m: a disk is wider than "
+                         f"specimen.width_m = {spec['width_m']} m; allowed: at most half of it")
     check_distinct_labels(config, stress_label, frequency_label)
+    check_joint_compression(config)
     check_joint_profile(config)
     check_roughness(config)
     check_wave_timestep(config)
 
 
 from joint_profile_check import check_joint_profile, check_roughness  # noqa: E402
+from joint_compression_check import check_joint_compression  # noqa: E402
 from label_check import check_distinct_labels  # noqa: E402
 from timestep_check import check_wave_timestep  # noqa: E402
 

@@ -189,6 +189,33 @@ def test_values_with_one_file_name_are_refused(path, value, named):
     assert named in str(caught.value) and "allowed: values whose names differ" in str(caught.value)
 
 
+# Limits between the joint compression's keys, refused in the config's terms before any rule
+# runs (pipeline/joint_compression_check.py); compress would refuse them only in its job.
+@pytest.mark.parametrize("path, value, named", [
+    (("joint", "compression", "stress_max_Pa"), 4.0e5,
+     "joint.compression.stress_max_Pa = 400000 is outside the allowed range [stress_min_Pa = 500000"),
+    (("joint", "stresses_Pa"), [1.0e6, 5.0e6, 1.75e7, 2.5e7, 8.0e7, 1.2e8, 2.0e8],
+     "joint.stresses_Pa = 2e+08 is outside the allowed range [compression.stress_min_Pa = 500000, "
+     "compression.stress_max_Pa = 1.2e+08]"),
+    (("joint", "compression", "probe_stress_Pa"), 4.0e5,
+     "half of compression.stress_min_Pa = 250000"),
+    (("joint", "compression", "required_equilibrium_ratio"), 1.0e-3,
+     "joint.compression.required_equilibrium_ratio = 0.001"),
+    (("joint", "compression", "probe_equilibrium_ratio"), 1.0e-4,
+     "compression.required_equilibrium_ratio = 1e-05]"),
+    (("joint", "compression", "gauge_band_half_width_m"), 0.02,
+     "compression.gauge_half_length_m = 0.01]"),
+    (("joint", "compression", "probe_depth_m"), 0.015,
+     "[twice compression.gauge_half_length_m = 0.02"),
+])
+def test_joint_compression_limits_are_checked_before_any_job(path, value, named):
+    config = paper_config()
+    set_key(config, path, value)
+    with pytest.raises(ValueError) as caught:
+        study_params.check_consistency(config)
+    assert named in str(caught.value)
+
+
 def test_a_wave_stress_may_also_be_required():
     config = paper_config()
     set_key(config, ("joint", "compression", "required_Pa"), [config["joint"]["stresses_Pa"][0]])
