@@ -244,8 +244,8 @@ def check_consistency(config):
     if any(not b > a for a, b in zip(sections, sections[1:])):  # a repeat has no travel time
         raise ValueError(f"waves.sections_m = {list(sections)} must be strictly ascending")
     if sections[-1] >= spec["height_m"] - spec["strip_depth_m"]:
-        raise ValueError(f"waves.sections_m: the top section {sections[-1]} m must lie below the top "
-                         "strip: allowed below specimen.height_m - specimen.strip_depth_m = "
+        raise ValueError(f"waves.sections_m: the top section {sections[-1]} m must lie below the "
+                         "top strip: allowed below specimen.height_m - specimen.strip_depth_m = "
                          f"{spec['height_m'] - spec['strip_depth_m']:g} m")
     for key in ("speed_sections", "reference_section"):
         value = w[key]

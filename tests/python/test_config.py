@@ -193,7 +193,8 @@ def test_values_with_one_file_name_are_refused(path, value, named):
 # runs (pipeline/joint_compression_check.py); compress would refuse them only in its job.
 @pytest.mark.parametrize("path, value, named", [
     (("joint", "compression", "stress_max_Pa"), 4.0e5,
-     "joint.compression.stress_max_Pa = 400000 is outside the allowed range [stress_min_Pa = 500000"),
+     "joint.compression.stress_max_Pa = 400000 is outside the allowed range "
+     "[stress_min_Pa = 500000"),
     (("joint", "stresses_Pa"), [1.0e6, 5.0e6, 1.75e7, 2.5e7, 8.0e7, 1.2e8, 2.0e8],
      "joint.stresses_Pa = 2e+08 is outside the allowed range [compression.stress_min_Pa = 500000, "
      "compression.stress_max_Pa = 1.2e+08]"),
