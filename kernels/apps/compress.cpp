@@ -60,7 +60,13 @@ int main(int argc, char** argv) {
     const bool made = std::filesystem::create_directories(out_dir);
     try {
       bpm::StagedDirectory staged(out_dir);
-      const auto result = mode.run(model, j, staged.path(), intact_from);
+      const auto result = [&] {
+        try {
+          return mode.run(model, j, staged.path(), intact_from);
+        } catch (const bpm::StateError& e) {  // the model does not suit the mode: name its file
+          throw bpm::StateError("'" + state + "': " + e.what());
+        }
+      }();
       bpm::save_state(staged.path() + "/state.bin", model);
       bpm::write_json_atomically(staged.path() + "/result.json", result);
       staged.publish();

@@ -5,6 +5,7 @@
 // value and the allowed range.
 #include <algorithm>
 
+#include "bpm/build/lattice.hpp"
 #include "catalogue_helpers.hpp"
 
 using namespace catalogue;
@@ -59,6 +60,16 @@ Case compress(const std::string& name, const std::function<std::string()>& param
               std::vector<std::string> needles) {
   return {name, "compress", {{"c.json", params}, {"in.state", Catalogue::state}},
           "--params c.json --state in.state --out-dir out", 2, naming_file(std::move(needles), "c.json")};
+}
+
+// A state the uniaxial test cannot use: an x-periodic lattice has no lateral strips.
+std::string periodic_state() {
+  auto params = cli_test::packing_params();
+  params["periodic_x"] = true;
+  params["width_m"] = 15 * 2 * params["radius_m"].get<double>();  // whole diameters
+  TempDir d("bpm_catalogue_state");
+  bpm::save_state(d / "p.state", bpm::build_lattice(bpm::LatticeParams::from_json(params)));
+  return cli_test::read_text(d / "p.state");
 }
 
 Case inject(const std::string& name, const std::function<std::string()>& params,
@@ -157,6 +168,10 @@ std::vector<Case> cases() {
                text({{"mode", "joint"}, {"joint", json::object()},
                      {"compression", with(joint_compression(), "required_balance_Pa", 0.0)}}),
                {"'required_balance_Pa' = 0", "(0, 5e+06]"}),
+      {"CompressStateWithoutLateralStrips", "compress",
+       {{"c.json", text(uniaxial())}, {"in.state", periodic_state}},
+       "--params c.json --state in.state --out-dir out", 2,
+       {"'in.state': uniaxial test: the lateral strips hold no ball"}},
       // 1 MPa and 1.004 MPa: 0.4 % apart (not merged), one state name
       compress("CompressTwoStatesOfOneName",
                text({{"mode", "joint"}, {"joint", json::object()},

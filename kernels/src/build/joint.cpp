@@ -14,7 +14,7 @@ JointParams JointParams::from_json(const json& j, const Model& rock) {
                           "d_kf", "d_radius", "friction", "profile", "upper_offset_m"},
                       "joint");
   const auto* rock_law = std::get_if<LinearBondedLaw>(&rock.laws.at(0));
-  if (!rock_law) throw InputError("the rock (law 0) must be a linear_bonded law");
+  if (!rock_law) throw StateError("the rock (law 0) must be a linear_bonded law");
   const Box b = bounding_box(rock.particles);
   JointParams p;
   p.height_fraction = require_number(j, "height_fraction", 0.05, 0.95);

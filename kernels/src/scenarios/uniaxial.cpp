@@ -55,7 +55,8 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
   const auto top = m.members("top"), bottom = m.members("bottom");
   const auto left = lateral_only(m, "left"), right = lateral_only(m, "right");
   if (left.empty() || right.empty())
-    throw InputError("uniaxial test: the lateral strips hold no ball outside the top and bottom strips");
+    throw StateError("uniaxial test: the lateral strips hold no ball outside the top and bottom "
+                     "strips");
   auto means = [&] {
     return StripMeans{mean_over(pt.y, top), mean_over(pt.y, bottom), mean_over(pt.x, left),
                       mean_over(pt.x, right)};

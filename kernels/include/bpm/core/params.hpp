@@ -20,6 +20,12 @@ struct InputError : std::runtime_error {
 struct ParamError : InputError {
   using InputError::InputError;
 };
+// A model that does not suit the run it was given to (a uniaxial test of a
+// state without lateral strips, say): the executable that read it from a
+// state file puts that file's path in front of the message.
+struct StateError : InputError {
+  using InputError::InputError;
+};
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
