@@ -74,8 +74,18 @@ def ordered(mapping):
 
 
 def read_json(path):
-    with open(path) as handle:
-        return json.load(handle)
+    """A results file, or an InputFault naming it."""
+    try:
+        with open(path) as handle:
+            return json.load(handle)
+    except OSError as err:
+        raise InputFault(f"{path}: cannot read: {err.strerror}") from None
+    except ValueError as err:
+        raise InputFault(f"{path}: not valid JSON ({err})") from None
+
+
+class InputFault(Exception):
+    """An input file that cannot be read: its message names it."""
 
 
 def fmt(value, digits=0, percent=False):
@@ -232,11 +242,16 @@ def main(argv=None):
         if len(args.inject) != len(args.waves):
             parser.error("--inject and --waves need one file per frequency each")
         try:
-            summary = summarise(read_json(args.params), read_json(args.report),
-                                [read_json(p) for p in args.inject],
-                                [read_json(p) for p in args.waves])
+            inputs = (read_json(args.params), read_json(args.report),
+                      [read_json(p) for p in args.inject], [read_json(p) for p in args.waves])
+        except InputFault as fault:  # one line, naming the input
+            sys.exit(str(fault))
+        try:
+            summary = summarise(*inputs)
         except ValueError as refused:  # one line, naming the summary it would have written
             sys.exit(f"{args.out}: {refused}")
+        except KeyError as missing:
+            sys.exit(f"{args.out}: an input file lacks the key {missing}")
         write_json_atomic(args.out, summary)
     else:
         tables(args.results, args.out_dir)

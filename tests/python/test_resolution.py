@@ -83,6 +83,24 @@ def test_summary_without_a_measurable_speed_is_refused_in_one_line(tmp_path):
     assert not out.exists()
 
 
+def test_summary_names_an_input_that_is_not_json(tmp_path):
+    """A truncated input is named, not the summary it was to give; nothing is written."""
+    for name, text in (("params", '{"case": "x"}'), ("report", "{}"), ("inject", '{"freq'),
+                       ("waves", "{}")):
+        (tmp_path / f"{name}.json").write_text(text)
+    out = tmp_path / "summary.json"
+    p = lambda name: str(tmp_path / f"{name}.json")  # noqa: E731
+    result = subprocess.run(
+        ["/usr/bin/python3", str(REPO / "pipeline" / "resolution_tables.py"), "--params",
+         p("params"), "summary", "--report", p("report"), "--inject", p("inject"),
+         "--waves", p("waves"), "--out", str(out)],
+        capture_output=True, text=True)
+    assert result.returncode == 1
+    assert result.stderr.startswith(f"{p('inject')}: not valid JSON (")
+    assert result.stderr.count("\n") == 1
+    assert not out.exists()
+
+
 def test_summary_of_a_synthetic_packing():
     sections = [0.0, 0.1, 0.2]
     injects, waves = [], []
