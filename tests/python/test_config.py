@@ -169,6 +169,15 @@ def set_key(config, path, value):
     node[path[-1]] = value
 
 
+def consistency_refusal(path, value):
+    """The cross-key check's message for the paper config with `path` set to `value`."""
+    config = paper_config()
+    set_key(config, path, value)
+    with pytest.raises(ValueError) as caught:
+        study_params.check_consistency(config)
+    return str(caught.value)
+
+
 # Values named alike would share a state file or a run folder (pipeline/label_check.py).
 @pytest.mark.parametrize("path, value, named", [
     (("joint", "stresses_Pa"), [1.0e6, 1.004e6, 5.0e6, 2.5e7, 1.2e8],
@@ -182,11 +191,8 @@ def set_key(config, path, value):
      "joint.frequency_series.frequencies_Hz"),
 ])
 def test_values_with_one_file_name_are_refused(path, value, named):
-    config = paper_config()
-    set_key(config, path, value)
-    with pytest.raises(ValueError) as caught:
-        study_params.check_consistency(config)
-    assert named in str(caught.value) and "allowed: values whose names differ" in str(caught.value)
+    message = consistency_refusal(path, value)
+    assert named in message and "allowed: values whose names differ" in message
 
 
 # Limits between the joint compression's keys, refused in the config's terms before any rule
@@ -210,11 +216,7 @@ def test_values_with_one_file_name_are_refused(path, value, named):
      "[twice compression.gauge_half_length_m = 0.02"),
 ])
 def test_joint_compression_limits_are_checked_before_any_job(path, value, named):
-    config = paper_config()
-    set_key(config, path, value)
-    with pytest.raises(ValueError) as caught:
-        study_params.check_consistency(config)
-    assert named in str(caught.value)
+    assert named in consistency_refusal(path, value)
 
 
 def test_a_wave_stress_may_also_be_required():
