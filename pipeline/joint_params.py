@@ -1,12 +1,16 @@
 """Parameters of the joint stages (pipeline/rules/joint.smk, joint_series.smk): what each
 executable of the joint chain is given, from the config and the upstream results."""
+import math
+
 from resolution_summary import SPEED_AGREEMENT, measurable
 from study_params import packing_params
 
 
 def stress_label(stress_Pa):
-    """File label of a compression state, as `compress` mode joint writes it: 17.5 MPa -> "17.5"."""
-    return f"{round(stress_Pa / 1e4) / 100:g}"
+    """File label of a compression state, as `compress` mode joint writes it: 17.5 MPa -> "17.5".
+    To 0.01 MPa, halves away from zero as C++'s std::round (Python's round() would take them to
+    the even neighbour: 1.005 MPa would be "1" here and "1.01" in compress's file name)."""
+    return f"{math.floor(stress_Pa / 1e4 + 0.5) / 100:g}"
 
 
 def joint_packing_params(config):

@@ -3,6 +3,7 @@ a wave run are those of the compression at the wave's stress, never of another s
 import pytest
 
 import joint_summary
+import study_params
 
 
 def compress(stresses):
@@ -27,3 +28,12 @@ def test_a_wave_stress_the_compression_did_not_reach_is_refused():
 def test_a_compression_without_points_is_refused_too():
     with pytest.raises(ValueError, match=r"no point at the wave stress 5e\+06 Pa \(nearest none\)"):
         joint_summary.static_at(compress([]), 5e6)
+
+
+@pytest.mark.parametrize("stress_Pa, label", [
+    (17.5e6, "17.5"), (1.004e6, "1"), (1.2e8, "120"),
+    # halves go away from zero, as std::round in compress's state names (not to the even one)
+    (1.005e6, "1.01"), (2.5e4, "0.03"), (1.025e6, "1.03"),
+])
+def test_stress_label_names_states_as_compress_does(stress_Pa, label):
+    assert study_params.stress_label(stress_Pa) == label
