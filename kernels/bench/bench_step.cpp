@@ -144,7 +144,7 @@ BENCHMARK(BM_Copy)
 static int dump_lattice(const char* path) {
   const bpm::Model m = paper_hex_lattice();
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   std::size_t bonds = 0;
   for (auto b : c.bonded) bonds += b;
   FILE* f = std::fopen(path, "w");

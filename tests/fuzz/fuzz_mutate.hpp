@@ -53,7 +53,7 @@ inline bpm::Model seed_model(bool with_bond) {
     m.laws.push_back(bpm::ParallelBondLaw{{6.2e10, 2.48e10, 0.5, 1e14, 4e13, 1.0, 1e7, 2e7}});
   m.pair_rules.push_back({rock, top, static_cast<std::uint8_t>(m.laws.size() - 1)});
   for (std::uint32_t i = 0; i + 1 < 6; ++i)
-    m.contacts.push(i, i + 1, 0.1 * i, i % 2, static_cast<std::uint8_t>(with_bond ? i % 2 : 0));
+    m.edit_contacts().push(i, i + 1, 0.1 * i, i % 2, static_cast<std::uint8_t>(with_bond ? i % 2 : 0));
   m.meta = {{"kind", "fuzz"}};
   return m;
 }

@@ -47,7 +47,7 @@ std::string state_fault(const bpm::Model& m) {
     if (m.groups.names.size() < 32 && (p.groups[k] >> m.groups.names.size()) != 0)
       return "group bit without a name";
   }
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!(c.i[k] < c.j[k] && c.j[k] < n)) return "contact to a missing ball";
     if (c.law[k] >= m.laws.size()) return "contact with a missing law";

@@ -98,10 +98,10 @@ inline bpm::Model rich_model() {
   m.pair_rules.push_back({joint_a, joint_b, 1});
   m.pair_rules.push_back({rock, bottom, 0});
   for (std::uint32_t i = 0; i + 1 < static_cast<std::uint32_t>(n); ++i) {
-    m.contacts.push(i, i + 1, 10.0 * i - 55.5, static_cast<std::uint8_t>(i % 2),
+    m.edit_contacts().push(i, i + 1, 10.0 * i - 55.5, static_cast<std::uint8_t>(i % 2),
                     static_cast<std::uint8_t>(i % 4 == 1));
     if (i + 5 < static_cast<std::uint32_t>(n))
-      m.contacts.push(i, i + 5, -1e-3 * i, 0, static_cast<std::uint8_t>((i / 2) % 2));
+      m.edit_contacts().push(i, i + 5, -1e-3 * i, 0, static_cast<std::uint8_t>((i / 2) % 2));
   }
   m.meta = {{"kind", "test"}, {"width_m", 0.02}, {"nested", {{"list", {1, 2, 3}}, {"s", "x"}}},
             {"rho_continuum_kg_m3", 2500.5}};
@@ -123,8 +123,8 @@ inline void expect_same_model(const bpm::Model& a, const bpm::Model& b) {
   EXPECT_EQ(p.inertia, q.inertia);
   EXPECT_EQ(p.groups, q.groups);
   EXPECT_EQ(p.id, q.id);
-  const auto& c = a.contacts;
-  const auto& d = b.contacts;
+  const auto& c = a.contacts();
+  const auto& d = b.contacts();
   ASSERT_EQ(c.size(), d.size());
   EXPECT_EQ(c.i, d.i);
   EXPECT_EQ(c.j, d.j);

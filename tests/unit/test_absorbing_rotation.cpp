@@ -72,8 +72,8 @@ LongWave column_long_wave(double width, double height) {
   const auto& p = m.particles;
   const auto& law = std::get<LinearBondedLaw>(m.laws[0]).p;
   double e = 0.0, mass = 0.0;  // gamma = 1
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
-    const auto i = m.contacts.i[k], j = m.contacts.j[k];
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) {
+    const auto i = m.contacts().i[k], j = m.contacts().j[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
     const double stretch = dy * dx / d, shear = -dy * dy / d + 0.5 * (p.radius[i] + p.radius[j]);
     e += 0.5 * (law.kn * stretch * stretch + law.ks * shear * shear);

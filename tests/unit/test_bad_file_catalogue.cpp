@@ -174,7 +174,7 @@ TEST(CatalogueEdits, ResealedFilesStayGood) {
   m.laws.push_back(bpm::LinearBondedLaw{{6.2e10, 2.48e10, 0.5, 1.25e4, 3.5e4}});
   m.groups.add("rock");
   for (int i = 0; i < 4; ++i) m.particles.add(0.002 * i, 0.0, 1e-3, 2600.0, 1);
-  m.contacts.push(0, 1, 0.0, 1, 0);
+  m.edit_contacts().push(0, 1, 0.0, 1, 0);
   bpm::save_state(dir / "a.state", m);
   const auto bytes = cli_test::read_text(dir / "a.state");
   cli_test::write_text(dir / "b.state", with_metadata(reseal(bytes), metadata(bytes)));

@@ -69,7 +69,7 @@ CollisionResult collide(const CollisionCase& c, double dt_fraction) {
   // and the balls move far less than a quarter skin during the run.
   StepSettings s{.dt = dt, .skin = 0.5 * std::min(c.r1, c.r2)};
   Stepper stepper(m, s, BoundarySet{});
-  EXPECT_EQ(m.contacts.size(), 1u) << "the neighbour search must list the pair before contact";
+  EXPECT_EQ(m.contacts().size(), 1u) << "the neighbour search must list the pair before contact";
 
   auto overlap = [&] {
     return p.radius[0] + p.radius[1] - std::hypot(p.x[1] - p.x[0], p.y[1] - p.y[0]);

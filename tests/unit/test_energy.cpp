@@ -86,7 +86,7 @@ EnergyRun run_energy(Lattice l, double local_damping) {
   auto shear_energy = [&] {
     const double ks = std::get<LinearBondedLaw>(m.laws[0]).p.ks;
     double e = 0.0;
-    for (double fs : m.contacts.shear_force) e += 0.5 * fs * fs / ks;
+    for (double fs : m.contacts().shear_force) e += 0.5 * fs * fs / ks;
     return e;
   };
   EnergyRun r{};

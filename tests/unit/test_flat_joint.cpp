@@ -103,7 +103,7 @@ std::vector<double> relaxed_gauge_lengths(bpm::Model m, const std::vector<double
   cp.relax.ratio = ratio;
   cp.relax.max_steps = 2000000;
   std::vector<double> out;
-  const auto joint_contacts = std::count(m.contacts.law.begin(), m.contacts.law.end(), 1);
+  const auto joint_contacts = std::count(m.contacts().law.begin(), m.contacts().law.end(), 1);
   bpm::compress_normal(m, cp, [&](const bpm::Model& mm, const bpm::CompressionPoint& pt, auto&) {
     EXPECT_EQ(pt.joint_contacts, static_cast<std::size_t>(joint_contacts));  // all closed
     EXPECT_EQ(pt.second_branch, 0u);               // and on the first branch

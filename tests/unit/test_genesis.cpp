@@ -160,8 +160,8 @@ void expect_sound_specimen(const bpm::GenesisParams& p, const bpm::Model& m,
   // diameter of a 60 mm side), against 1.3 % of the paper's specimen.
   const auto box = bpm::bounding_box(m.particles);
   std::vector<int> bonds(r.size(), 0);
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (m.contacts.bonded[k]) { ++bonds[m.contacts.i[k]]; ++bonds[m.contacts.j[k]]; }
+  for (std::size_t k = 0; k < m.contacts().size(); ++k)
+    if (m.contacts().bonded[k]) { ++bonds[m.contacts().i[k]]; ++bonds[m.contacts().j[k]]; }
   std::size_t inner = 0, inner_floaters = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
     const auto& q = m.particles;

@@ -83,13 +83,13 @@ Measured run_hex(double ks, int rows, double ratio) {
   const auto* law = std::get_if<bpm::LinearBondedLaw>(&m.laws[0]);
   double s_xx = 0, s_yy = 0, balls = 0;
   for (std::size_t i = 0; i < pt.size(); ++i) balls += inner[i];
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
-    const auto a = m.contacts.i[k], b = m.contacts.j[k];
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) {
+    const auto a = m.contacts().i[k], b = m.contacts().j[k];
     const double share = 0.5 * (inner[a] + inner[b]);
     if (share == 0.0) continue;
     const double lx = pt.x[b] - pt.x[a], ly = pt.y[b] - pt.y[a], d = std::hypot(lx, ly);
     const double nx = lx / d, ny = ly / d;
-    const double fn = law->p.kn * (pt.radius[a] + pt.radius[b] - d), fs = m.contacts.shear_force[k];
+    const double fn = law->p.kn * (pt.radius[a] + pt.radius[b] - d), fs = m.contacts().shear_force[k];
     const double fx = fn * nx + fs * ny, fy = fn * ny - fs * nx;  // on b from a
     s_xx += share * fx * lx;
     s_yy += share * fy * ly;

@@ -133,17 +133,17 @@ TEST_F(BadFiles, TraceGivenForStateAndStateGivenForTrace) {
 
 TEST_F(BadFiles, ContactToAMissingBallOrLaw) {
   auto m = rich_model();
-  m.contacts.push(3, 99, 0.0, 1, 0);
+  m.edit_contacts().push(3, 99, 0.0, 1, 0);
   bpm::save_state(dir / "ball.state", m);
   EXPECT_TRUE(throws_input_error([&] { bpm::load_state(dir / "ball.state"); },
                                  {"missing ball or law"}));
   m = rich_model();
-  m.contacts.push(3, 4, 0.0, 1, 7);
+  m.edit_contacts().push(3, 4, 0.0, 1, 7);
   bpm::save_state(dir / "law.state", m);
   EXPECT_TRUE(throws_input_error([&] { bpm::load_state(dir / "law.state"); },
                                  {"missing ball or law"}));
   m = rich_model();
-  m.contacts.clear();
+  m.edit_contacts().clear();
   m.laws.clear();
   bpm::save_state(dir / "nolaw.state", m);
   EXPECT_TRUE(throws_input_error([&] { bpm::load_state(dir / "nolaw.state"); },

@@ -49,7 +49,7 @@ TEST(StateFile, RoundTripOfALattice) {
 TEST(StateFile, EmptyContactListRoundTrips) {
   TempDir dir;
   auto m = rich_model();
-  m.contacts.clear();
+  m.edit_contacts().clear();
   bpm::save_state(dir / "a.state", m);
   expect_same_model(m, bpm::load_state(dir / "a.state"));
 }

@@ -29,8 +29,8 @@ bool halves_apart(const bpm::Model& m, double y) {
   const auto& p = m.particles;
   for (const auto& [i, j] : bpm::find_pairs(p, 0.0))
     if ((p.y[i] < y) != (p.y[j] < y)) return false;
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)  // the list also holds open pairs
-    if (m.contacts.bonded[k] && (p.y[m.contacts.i[k]] < y) != (p.y[m.contacts.j[k]] < y))
+  for (std::size_t k = 0; k < m.contacts().size(); ++k)  // the list also holds open pairs
+    if (m.contacts().bonded[k] && (p.y[m.contacts().i[k]] < y) != (p.y[m.contacts().j[k]] < y))
       return false;
   return true;
 }
@@ -63,8 +63,8 @@ TEST(Joint, NoContactOrBondJoinsTheHalves) {
   const auto& p = m.particles;
   for (const auto& [i, j] : bpm::find_pairs(p, 0.0))
     EXPECT_EQ(p.y[i] < y, p.y[j] < y) << "balls " << i << " and " << j << " touch across";
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    EXPECT_EQ(p.y[m.contacts.i[k]] < y, p.y[m.contacts.j[k]] < y) << "a bond crosses";
+  for (std::size_t k = 0; k < m.contacts().size(); ++k)
+    EXPECT_EQ(p.y[m.contacts().i[k]] < y, p.y[m.contacts().j[k]] < y) << "a bond crosses";
   EXPECT_EQ(report["balls_deleted"].get<std::size_t>() + p.size(), n0);
   EXPECT_GT(m.members("joint_lower").size(), 0u);
   EXPECT_GT(m.members("joint_upper").size(), 0u);

@@ -38,8 +38,8 @@ bool halves_apart(const bpm::Model& m) {
   };
   for (const auto& [i, j] : bpm::find_pairs(p, 0.0))
     if (crosses(i, j)) return false;
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (m.contacts.bonded[k] && crosses(m.contacts.i[k], m.contacts.j[k])) return false;
+  for (std::size_t k = 0; k < m.contacts().size(); ++k)
+    if (m.contacts().bonded[k] && crosses(m.contacts().i[k], m.contacts().j[k])) return false;
   return true;
 }
 
@@ -61,7 +61,7 @@ TEST(ProfileCut, ExplicitFlatCutsTheSameBallsAsThePapersCut) {
   EXPECT_TRUE(same_bytes(plain.particles.x, flat.particles.x));
   EXPECT_TRUE(same_bytes(plain.particles.y, flat.particles.y));
   EXPECT_TRUE(same_bytes(plain.particles.groups, flat.particles.groups));
-  EXPECT_TRUE(same_bytes(plain.contacts.law, flat.contacts.law));
+  EXPECT_TRUE(same_bytes(plain.contacts().law, flat.contacts().law));
   // the report only gains the surface and its metrics
   EXPECT_TRUE(flat_report.contains("surface"));
   EXPECT_FALSE(plain_report.contains("surface"));

@@ -40,7 +40,7 @@ Pair bonded_pair(double tensile_strength) {
   m.laws.push_back(law);
   m.particles.add(0.01, 0.01, kR, kRho);
   m.particles.add(0.01 + 2.0 * kR, 0.01, kR, kRho);
-  m.contacts.push(0, 1, 0.0, 1, 0);
+  m.edit_contacts().push(0, 1, 0.0, 1, 0);
   m.particles.omega[1] = kSpin;
   const double inertia = m.particles.inertia[0];
   const double bond_inertia = law.section(kR).inertia;
@@ -101,7 +101,7 @@ TEST(ParallelBondPair, BondBreaksWhenTheBendingStressReachesTheStrength) {
   auto& p = pair.model.particles;
   Stepper stepper(pair.model, StepSettings{.dt = pair.dt, .skin = 0.5 * kR}, BoundarySet{});
   stepper.run(static_cast<long>(kStepsPerPeriod / 4));  // past the break, before phi_max
-  ASSERT_EQ(pair.model.contacts.bonded[0], 0) << "the bond should have broken";
+  ASSERT_EQ(pair.model.contacts().bonded[0], 0) << "the bond should have broken";
   const double rate = p.omega[1] - p.omega[0];
   EXPECT_NEAR(rate, kSpin * std::sqrt(3.0) / 2.0, pair.omega_exact * pair.dt * kSpin);
   // broken bonds carry nothing: the spins stay as they are

@@ -48,10 +48,10 @@ void check_lattice(const char* kind, int across, int per_disk, int per_row) {
   ASSERT_EQ(static_cast<int>(m.particles.size()), rows * across);
   std::vector<int> count(m.particles.size(), 0);
   int across_seam = 0;
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
-    ++count[m.contacts.i[k]];
-    ++count[m.contacts.j[k]];
-    across_seam += m.contacts.image[k] != 0;
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) {
+    ++count[m.contacts().i[k]];
+    ++count[m.contacts().j[k]];
+    across_seam += m.contacts().image[k] != 0;
     const Branch b = contact_branch(m, k);
     EXPECT_NEAR(std::hypot(b.dx, b.dy), 2.0 * kR, 1e-12 * kR) << "contact " << k;
   }
@@ -115,7 +115,7 @@ TEST(PeriodicLattice, RigidTranslationAcrossTheSeamStaysStressFree) {
   const test::SingleThread one_thread;
   Model m = build_lattice(periodic_params("hexagonal", 8, 12 * kR));
   const auto x_start = m.particles.x;
-  const std::size_t contacts = m.contacts.size();
+  const std::size_t contacts = m.contacts().size();
   const double dt = 0.2 * critical_timestep(m);
   const double v = 2e-3 * kR / dt;  // m/s: 2e-3 r per step, a refresh every 20 steps
   for (auto& vx : m.particles.vx) vx = v;
@@ -131,7 +131,7 @@ TEST(PeriodicLattice, RigidTranslationAcrossTheSeamStaysStressFree) {
   std::printf("rigid translation by %.3f periods in %ld steps: largest ball force %.3g N\n",
               steps * v * dt / period, steps, worst_force);
   EXPECT_LT(worst_force, kKn * 1e-14);
-  EXPECT_EQ(m.contacts.size(), contacts);
+  EXPECT_EQ(m.contacts().size(), contacts);
   // each centre where the translation puts it, modulo W (a refresh wraps it)
   const double shift = v * dt * static_cast<double>(steps);
   for (std::size_t i = 0; i < m.particles.size(); ++i) {
@@ -151,7 +151,7 @@ TEST(PeriodicLattice, StateFileKeepsThePeriodAndTheImages) {
   std::filesystem::remove(path);
   EXPECT_EQ(back.periodic_x.x0, m.periodic_x.x0);
   EXPECT_EQ(back.periodic_x.width, m.periodic_x.width);
-  EXPECT_EQ(back.contacts.image, m.contacts.image);
+  EXPECT_EQ(back.contacts().image, m.contacts().image);
   // a lattice with sides stores neither
   LatticeParams sides = periodic_params("hexagonal", 6, 10 * kR);
   sides.periodic_x = false;
@@ -160,7 +160,7 @@ TEST(PeriodicLattice, StateFileKeepsThePeriodAndTheImages) {
   const Model held_back = load_state(path.string());
   std::filesystem::remove(path);
   EXPECT_FALSE(held_back.periodic_x.on());
-  EXPECT_EQ(held_back.contacts.image, std::vector<std::int8_t>(held.contacts.size(), 0));
+  EXPECT_EQ(held_back.contacts().image, std::vector<std::int8_t>(held.contacts().size(), 0));
 }
 
 // An S wave test on a periodic lattice of two chunks gives the same traces
@@ -179,7 +179,7 @@ TEST(PeriodicLattice, WaveTracesDoNotDependOnTheThreadCount) {
   };
   {
     Model m = build_lattice(lp);
-    auto c = m.contacts;
+    auto c = m.contacts();
     const auto layout = detail::make_band_layout(
         c, static_cast<std::uint32_t>(m.particles.size()), detail::lane_laws(m.laws));
     ASSERT_GE(layout.chunk_begin.size(), 3u) << "one chunk: the comparison would be vacuous";

@@ -56,8 +56,8 @@ bpm::JointCompressParams probe_params() {
 long contacts_across(const bpm::Model& m, double y_lo) {
   long n = 0;
   const auto& p = m.particles;
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
-    const double a = p.y[m.contacts.i[k]], b = p.y[m.contacts.j[k]];
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) {
+    const double a = p.y[m.contacts().i[k]], b = p.y[m.contacts().j[k]];
     if (std::abs(std::min(a, b) - y_lo) < 0.1 * kR && std::abs(std::max(a, b) - y_lo - kRow) < 0.1 * kR)
       ++n;
   }

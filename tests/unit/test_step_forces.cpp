@@ -29,7 +29,7 @@ struct Resultants {
 // Sum over the contacts of the law's force, for the state in m.
 Resultants plain_sum(const bpm::Model& m, double dt) {
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   const auto& law = std::get<bpm::LinearBondedLaw>(m.laws[0]);
   Resultants r{std::vector<double>(p.size()), std::vector<double>(p.size()),
                std::vector<double>(p.size()), std::vector<double>(c.size())};
@@ -86,7 +86,7 @@ void expect_plain_sum(bpm::Model m) {
   const double tol = 64.0 * std::numeric_limits<double>::epsilon() * law.p.kn * 2.0 * r_max;  // N
   ASSERT_GT(f_max, 1e4 * tol) << "the test state carries no force";
   const auto& p = m.particles;
-  ASSERT_EQ(m.contacts.size(), before.contacts.size());
+  ASSERT_EQ(m.contacts().size(), before.contacts().size());
   int bad = 0;
   for (std::size_t i = 0; i < p.size() && bad < 5; ++i) {
     const bool ok = std::abs(p.fx[i] - expected.fx[i]) <= tol &&
@@ -97,8 +97,8 @@ void expect_plain_sum(bpm::Model m) {
                     << p.moment[i] << "), plain sum (" << expected.fx[i] << ", "
                     << expected.fy[i] << ", " << expected.m[i] << ")";
   }
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    ASSERT_NEAR(m.contacts.shear_force[k], expected.shear[k], tol) << "contact " << k;
+  for (std::size_t k = 0; k < m.contacts().size(); ++k)
+    ASSERT_NEAR(m.contacts().shear_force[k], expected.shear[k], tol) << "contact " << k;
 }
 
 }  // namespace

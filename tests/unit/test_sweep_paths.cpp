@@ -40,7 +40,7 @@ bpm::Model with_linear_law_at(bpm::Model m, std::uint8_t index) {
   m.laws = {bpm::JointBilinearLaw{{6.2e10, 2.48e10, 0.1, 0.8, 0.05, 0.6}}};
   while (m.laws.size() < index) m.laws.push_back(linear);
   m.laws.insert(m.laws.begin() + index, linear);
-  for (auto& law : m.contacts.law) law = index;
+  for (auto& law : m.edit_contacts().law) law = index;
   const bpm::GroupMask all = m.groups.add("all");
   for (auto& g : m.particles.groups) g |= all;
   m.pair_rules = {bpm::PairRule{all, all, index}};
@@ -71,7 +71,7 @@ void expect_same_state(const bpm::Model& a, const bpm::Model& b) {
   EXPECT_TRUE(same_bits(p.omega, q.omega));
   EXPECT_TRUE(same_bits(p.fx, q.fx));
   EXPECT_TRUE(same_bits(p.moment, q.moment));
-  EXPECT_TRUE(same_bits(a.contacts.shear_force, b.contacts.shear_force));
+  EXPECT_TRUE(same_bits(a.contacts().shear_force, b.contacts().shear_force));
 }
 
 }  // namespace
@@ -81,15 +81,15 @@ TEST(SweepPaths, TheLanePathsFollowTheLawNotItsPlace) {
   const bpm::Model start =
       stirred(bpm::test::lattice("hexagonal", 0.09, 0.16, 0.665e-3, 6.2e10, 2.48e10, 2977.0));
   const Stepped first = steps(start, 200), second = steps(with_linear_law_at(start, 1), 200);
-  const std::size_t n = first.model.contacts.size();
-  ASSERT_EQ(n, second.model.contacts.size());
+  const std::size_t n = first.model.contacts().size();
+  ASSERT_EQ(n, second.model.contacts().size());
   // the lattice's bands are octet bands, but for a few contacts at the edges
   EXPECT_GT(first.paths.octet + first.paths.grouped, 0.9 * n);
   EXPECT_EQ(second.paths.octet, first.paths.octet);
   EXPECT_EQ(second.paths.grouped, first.paths.grouped);
   EXPECT_EQ(second.paths.single, first.paths.single);
   expect_same_state(first.model, second.model);
-  EXPECT_GT(bpm::test::max_abs(first.model.contacts.shear_force), 0.0);
+  EXPECT_GT(bpm::test::max_abs(first.model.contacts().shear_force), 0.0);
 }
 
 // On a BPM the bands keep the window groups, stored in the same order as
@@ -99,11 +99,12 @@ TEST(SweepPaths, ABandOfTwoLawsRunsContactByContactToTheSameBits) {
   // every other contact on a second copy of the linear law
   bpm::Model mixed = with_linear_law_at(start, 1);
   mixed.laws.push_back(mixed.laws[1]);
-  for (std::size_t k = 0; k < mixed.contacts.size(); k += 2) mixed.contacts.law[k] = 2;
+  auto& mc = mixed.edit_contacts();
+  for (std::size_t k = 0; k < mc.size(); k += 2) mc.law[k] = 2;
   const Stepped plain = steps(start, 200), two_laws = steps(mixed, 200);
   ASSERT_EQ(plain.paths.octet, 0u);
-  EXPECT_GT(plain.paths.grouped, 0.5 * plain.model.contacts.size());
+  EXPECT_GT(plain.paths.grouped, 0.5 * plain.model.contacts().size());
   EXPECT_EQ(two_laws.paths.octet + two_laws.paths.grouped, 0u);
-  EXPECT_EQ(two_laws.paths.single, two_laws.model.contacts.size());
+  EXPECT_EQ(two_laws.paths.single, two_laws.model.contacts().size());
   expect_same_state(plain.model, two_laws.model);
 }

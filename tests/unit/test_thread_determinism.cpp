@@ -60,7 +60,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 // make_band_layout sorts the contacts it is given: it gets a copy
 std::size_t chunks_of(const bpm::Model& m) {
-  auto contacts = m.contacts;
+  auto contacts = m.contacts();
   const auto L = bpm::detail::make_band_layout(
       contacts, static_cast<std::uint32_t>(m.particles.size()), bpm::detail::lane_laws(m.laws));
   return L.chunk_begin.size() - 1;

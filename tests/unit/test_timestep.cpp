@@ -51,7 +51,7 @@ Model small_lattice(const LatticeCase& c) {
 
 int contacts_of(const Model& m, std::uint32_t b) {
   int n = 0;
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) n += (m.contacts.i[k] == b) | (m.contacts.j[k] == b);
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) n += (m.contacts().i[k] == b) | (m.contacts().j[k] == b);
   return n;
 }
 

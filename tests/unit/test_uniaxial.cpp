@@ -138,7 +138,7 @@ TEST(Uniaxial, OneStressHasNoSpread) {
 TEST(Uniaxial, EIsBelowTheAffineBound) {
   auto m = small_specimen();
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   const double kn = 6.2e10, ks = 2.48e10;  // N/m, small_bpm_params
   double xmin = p.x[0], xmax = p.x[0], ymin = p.y[0], ymax = p.y[0];
   for (std::size_t i = 0; i < p.size(); ++i) {

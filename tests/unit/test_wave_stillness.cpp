@@ -55,8 +55,8 @@ Model displaced_lattice(double v_bound) {
   const auto probes = choose_probes(m, w.sections, w.probes_per_section);
   const auto ball = probes.balls[1][1];
   int n_c = 0;
-  for (std::size_t c = 0; c < m.contacts.size(); ++c)
-    n_c += (m.contacts.i[c] == ball || m.contacts.j[c] == ball) ? 1 : 0;
+  for (std::size_t c = 0; c < m.contacts().size(); ++c)
+    n_c += (m.contacts().i[c] == ball || m.contacts().j[c] == ball) ? 1 : 0;
   EXPECT_EQ(n_c, 6);  // an interior ball of the hexagonal lattice
   const double mass = m.particles.mass[ball];
   m.particles.y[ball] += v_bound / std::sqrt(n_c * std::max(kKn, kKs) / mass);

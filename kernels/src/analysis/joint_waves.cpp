@@ -254,7 +254,7 @@ Model build_linear_interface_lattice(const LatticeParams& lp, double k_joint,
   m.laws.push_back(LinearBondedLaw{joint_law});
   m.pair_rules.push_back({above, below, 1});
   std::size_t replaced = 0;
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   for (std::size_t k = 0; k < c.size(); ++k) {
     const bool ai = p.groups[c.i[k]] & above, aj = p.groups[c.j[k]] & above;
     if (ai != aj) {

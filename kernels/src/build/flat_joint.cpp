@@ -106,7 +106,7 @@ std::size_t install_joint_law(Model& m, const std::vector<long>& row, long k,
   m.laws.push_back(JointBilinearLaw{law});
   m.pair_rules.push_back({above, below, static_cast<std::uint8_t>(m.laws.size() - 1)});
   std::size_t switched = 0;
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   for (std::size_t q = 0; q < c.size(); ++q) {
     if ((row[c.i[q]] > k) == (row[c.j[q]] > k)) continue;
     c.law[q] = static_cast<std::uint8_t>(m.laws.size() - 1);
@@ -189,7 +189,7 @@ double gap_for_force(const LayerContact& c, double r, double F, double S) {
 
 // The law of each row gap's contacts (all the same within a gap).
 std::vector<int> row_gap_laws(const Model& m, const std::vector<long>& row) {
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   std::vector<int> law(row_count(row) - 1, -1);
   for (std::size_t q = 0; q < c.size(); ++q) {
     const long lo = std::min(row[c.i[q]], row[c.j[q]]);
@@ -241,7 +241,7 @@ void place_rows(Model& m, const std::vector<long>& row, const std::vector<RowGap
     p.y[i] = row_y[row[i]];
     p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
   }
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   for (std::size_t q = 0; q < c.size(); ++q) {
     const auto i = c.i[q], j = c.j[q];
     if (row[i] == row[j]) {

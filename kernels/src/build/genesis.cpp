@@ -80,9 +80,10 @@ std::size_t delete_unbonded(Model& m) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (m.contacts.bonded[k]) {
-      const auto a = root(m.contacts.i[k]), b = root(m.contacts.j[k]);
+  const auto& c = m.contacts();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c.bonded[k]) {
+      const auto a = root(c.i[k]), b = root(c.j[k]);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   std::vector<std::size_t> size(n, 0);
@@ -140,7 +141,7 @@ Model build_bpm(const GenesisParams& p, GenesisLog* log_out, bool progress) {
   Model m;
   m.laws.push_back(LinearBondedLaw{p.rock});
   for (std::size_t i = 0; i < v.size(); ++i) m.particles.add(v.x[i], v.y[i], v.r[i], p.rho_ball);
-  for (const auto& [i, j] : find_pairs(m.particles, p.bond_gap)) m.contacts.push(i, j, 0.0, 1, 0);
+  for (const auto& [i, j] : find_pairs(m.particles, p.bond_gap)) m.edit_contacts().push(i, j, 0.0, 1, 0);
   // Step 4b: only the largest bonded cluster is rock. A ball with no bond (a
   // floater the growth could not fill) or a small cluster bonded only to
   // itself would be pushed out by the release and ruin the bounding box and

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bpm/core/boundary.hpp"
+#include "bpm/core/stepper.hpp"
 #include "bpm/build/genesis.hpp"
 #include "bpm/build/lattice.hpp"
 
@@ -87,9 +88,9 @@ std::vector<double> assign_bpm_strips(Model& m, double min_depth) {
 // Sum of f (x) d over the rock contacts whose branch midpoint lies in `w`.
 static std::vector<double> stress_in(const Model& m, const Box& w) {
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   double sxx = 0.0, syy = 0.0, sxy = 0.0;
-  for (std::size_t k = 0; k < c.size(); ++k) {
+  for (const auto k : step_contact_order(m)) {  // the step's order of the sums
     const auto* law = std::get_if<LinearBondedLaw>(&m.laws[c.law[k]]);
     if (!law) continue;
     const auto i = c.i[k], j = c.j[k];
@@ -143,8 +144,9 @@ json bpm_packing_report(const Model& m, const GenesisLog& log) {
                            {"above_range", above}, {"min_m", rmin}, {"max_m", rmax}};
   // floaters: balls with fewer than 3 bonds
   std::vector<int> bonds(n, 0);
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (m.contacts.bonded[k]) { ++bonds[m.contacts.i[k]]; ++bonds[m.contacts.j[k]]; }
+  const auto& c = m.contacts();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c.bonded[k]) { ++bonds[c.i[k]]; ++bonds[c.j[k]]; }
   const auto floaters = static_cast<std::size_t>(
       std::count_if(bonds.begin(), bonds.end(), [](int b) { return b < 3; }));
   const double floater_fraction = n ? static_cast<double>(floaters) / n : 0.0;

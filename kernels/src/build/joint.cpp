@@ -55,7 +55,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> crossing_pairs(const Model&
   std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
   for (const auto& [i, j] : find_pairs(p, 0.0))
     if (crosses(i, j)) out.emplace_back(i, j);
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c.bonded[k] && crosses(c.i[k], c.j[k])) out.emplace_back(c.i[k], c.j[k]);
   return out;
@@ -147,8 +147,9 @@ void assign_halves(Model& m, const CutLines& lines, const JointParams& jp) {
   m.laws.resize(1);
   m.laws.push_back(JointBilinearLaw{jp.law});
   // open (unbonded) pairs already in the list across the joint switch law too
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (below[m.contacts.i[k]] != below[m.contacts.j[k]]) m.contacts.law[k] = 1;
+  auto& c = m.edit_contacts();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (below[c.i[k]] != below[c.j[k]]) c.law[k] = 1;
   // every contact that forms across the joint is a joint contact, wall or not
   m.pair_rules.push_back({lower, upper, 1});
 }

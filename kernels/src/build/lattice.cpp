@@ -81,7 +81,7 @@ Model build_lattice(const LatticeParams& lp) {
   for (int k = 0; k < rows; ++k) add_row(p, lp, k, row);
   // Every pair touching (to round-off) is bonded, across the seam too.
   for (const auto& [i, j, image] : find_pairs(p, 1e-6 * r, m.periodic_x))
-    m.contacts.push(i, j, 0.0, 1, 0, image);
+    m.edit_contacts().push(i, j, 0.0, 1, 0, image);
   assign_strips(m, lp.strip_depth);
   // Row by row of the lattice: the step loop then finds the same contacts
   // in the same slots for nearly every octet of balls (band_layout.hpp).
@@ -140,12 +140,12 @@ json packing_report(const Model& m) {
                            ? m.meta["rho_continuum_kg_m3"].get<double>()
                            : m.total_mass() / (box_area * kThickness);
   std::size_t bonds = 0;
-  for (auto bd : m.contacts.bonded) bonds += bd;
+  for (auto bd : m.contacts().bonded) bonds += bd;
   json strips = json::object();
   for (const auto& g : m.groups.names) strips[g] = m.members(g).size();
   json r = m.meta;
   r["n_particles"] = p.size();
-  r["n_contacts"] = m.contacts.size();
+  r["n_contacts"] = m.contacts().size();
   r["n_bonds"] = bonds;
   r["porosity"] = porosity;
   r["porosity_definition"] = "1 - (sum of disk areas) / (bounding-box area)";

@@ -172,7 +172,7 @@ void save_state(const std::string& path, const Model& m) {
     meta["periodic_x"] = {{"x0_m", m.periodic_x.x0}, {"width_m", m.periodic_x.width}};
   check_state_values(path, m, ValueCheck::kWriting);
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   Writer w;
   w.text(meta.dump());
   w.array(p.x); w.array(p.y); w.array(p.theta);
@@ -220,7 +220,7 @@ Model load_state(const std::string& path) {
   p.fx.assign(n, 0.0); p.fy.assign(n, 0.0); p.moment.assign(n, 0.0);
   p.inv_mass.resize(n); p.inv_inertia.resize(n);
   p.restore_physical_inertia();
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   r.array(c.i, nc); r.array(c.j, nc); r.array(c.shear_force, nc);
   r.array(c.bonded, nc); r.array(c.law, nc);
   for (auto& slot : c.bond) {

@@ -68,7 +68,7 @@ void check_state_values(const std::string& file, const Model& m, ValueCheck mode
   finite(path, "ball", "vx", p.vx);
   finite(path, "ball", "vy", p.vy);
   finite(path, "ball", "omega", p.omega);
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   finite(path, "contact", "shear_force", c.shear_force);
   for (const auto& slot : c.bond) finite(path, "contact", "bond history", slot);
   // A writer checks what a run can spoil, the values it integrates; the rest

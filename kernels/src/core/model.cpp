@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace bpm {
 
@@ -16,11 +17,24 @@ std::int8_t PeriodicX::nearest_image(double dx) const {
   return on() ? static_cast<std::int8_t>(-std::lround(dx / width)) : 0;
 }
 
+void ContactStore::attach(ContactMirror* m) {
+  if (mirror_ && mirror_ != m)
+    throw std::logic_error("a second stepper on a model that one is running on");
+  mirror_ = m;
+}
+
+void ContactStore::detach(ContactMirror* m) {
+  if (mirror_ != m) return;
+  sync();
+  mirror_ = nullptr;
+}
+
 Branch contact_branch(const Model& m, std::size_t k) {
   const auto& p = m.particles;
-  const auto i = m.contacts.i[k], j = m.contacts.j[k];
+  const auto& c = m.contacts();
+  const auto i = c.i[k], j = c.j[k];
   const double dx = p.x[j] - p.x[i];
-  const std::int8_t n = m.contacts.image[k];
+  const std::int8_t n = c.image[k];
   return {n ? dx + n * m.periodic_x.width : dx, p.y[j] - p.y[i]};
 }
 
@@ -58,11 +72,11 @@ void remove_particles(Model& m, const std::vector<char>& keep) {
   for (std::size_t i = 0; i < n; ++i)
     if (keep[i]) new_index[i] = next++;
   Contacts kept;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   for (std::size_t k = 0; k < c.size(); ++k)
     if (keep[c.i[k]] && keep[c.j[k]])
       kept.push_from(c, k, new_index[c.i[k]], new_index[c.j[k]]);
-  m.contacts = std::move(kept);
+  m.edit_contacts() = std::move(kept);
   m.particles.compact(keep);
 }
 
@@ -106,7 +120,8 @@ std::uint32_t nearest_ball(const Particles& p, double x, double y) {
 static double overlap_of(const Model& m, std::size_t k) {
   const auto& p = m.particles;
   const Branch b = contact_branch(m, k);
-  return p.radius[m.contacts.i[k]] + p.radius[m.contacts.j[k]] - std::hypot(b.dx, b.dy);
+  const auto& c = m.contacts();
+  return p.radius[c.i[k]] + p.radius[c.j[k]] - std::hypot(b.dx, b.dy);
 }
 
 // The sums of StiffnessSums (model.hpp) over the contacts that carry force
@@ -115,8 +130,12 @@ static void stiffness_sums(const Model& m, StiffnessSums& s) {
   const auto& p = m.particles;
   s.translation.assign(p.size(), 0.0);
   s.rotation.assign(p.size(), 0.0);
-  const auto& c = m.contacts;
-  for (std::size_t k = 0; k < c.size(); ++k) {
+  const auto& c = m.contacts();
+  // in the order the step sums forces while a stepper runs, so that a ball's
+  // sum does not depend on the order of the model's list
+  const auto* order = m.contact_store.step_order();
+  for (std::size_t n = 0; n < c.size(); ++n) {
+    const std::size_t k = order ? (*order)[n] : n;
     const auto i = c.i[k], j = c.j[k];
     if (!c.bonded[k] && overlap_of(m, k) <= 0.0) continue;
     const auto b = law_stiffness(m.laws[c.law[k]], std::min(p.radius[i], p.radius[j]));
@@ -179,7 +198,7 @@ double kinetic_energy(const Particles& p) {
 
 double spring_energy(const Model& m) {
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   double e = 0.0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto i = c.i[k], j = c.j[k];

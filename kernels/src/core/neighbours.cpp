@@ -187,7 +187,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_pairs(const Particles&
 void wrap_into_period(Model& m) {
   if (!m.periodic_x.on()) return;
   for (double& x : m.particles.x) x = m.periodic_x.wrap(x);
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   const auto& p = m.particles;
   for (std::size_t k = 0; k < c.size(); ++k)
     c.image[k] = m.periodic_x.nearest_image(p.x[c.j[k]] - p.x[c.i[k]]);
@@ -196,10 +196,10 @@ void wrap_into_period(Model& m) {
 void update_contacts(Model& m, double skin) {
   wrap_into_period(m);
   const auto pairs = find_pairs(m.particles, skin, m.periodic_x);
-  // the step loop keeps contacts in its own order; merge needs (i, j) order
+  // a list built or read elsewhere may be in any order; the merge needs (i, j) order
   Contacts old;
   {
-    const auto& c = m.contacts;
+    const auto& c = m.contacts();
     std::vector<std::size_t> idx(c.size());
     std::iota(idx.begin(), idx.end(), std::size_t{0});
     std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
@@ -207,7 +207,7 @@ void update_contacts(Model& m, double skin) {
     });
     for (auto k : idx) old.push_from(c, k);
   }
-  Contacts& c = m.contacts;
+  Contacts& c = m.edit_contacts();
   c.clear();
   std::size_t a = 0;  // cursor in old
   auto key = [](std::uint32_t i, std::uint32_t j) {
@@ -247,7 +247,7 @@ std::vector<std::uint32_t> spatial_sort(Model& m, double row_height) {
   for (std::uint32_t k = 0; k < n; ++k) new_index[order[k]] = k;
   // Swapping i and j leaves the stored shear component unchanged: both the
   // force on "i" and the tangent t flip sign.
-  auto& c = m.contacts;
+  auto& c = m.edit_contacts();
   std::vector<std::size_t> idx(c.size());
   // The x image is that of j seen from i: it flips with them.
   for (std::size_t k = 0; k < c.size(); ++k) {

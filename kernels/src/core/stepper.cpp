@@ -13,6 +13,7 @@ namespace bpm {
 
 void Stepper::step() {
   update_neighbours();
+  if (sweep_->needs_layout()) lay_out_contacts();  // the model's list was edited since
   compute_forces_and_advance();
   time_ += s_.dt;
   ++steps_;

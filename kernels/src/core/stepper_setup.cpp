@@ -28,8 +28,10 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
   if (s_.check_every < 1) s_.check_every = 1;
   update_contacts(m_, skin_);
   layout();
-  const double dt_crit = critical_timestep(m_);
+  m_.contact_store.attach(sweep_.get());
+  const double dt_crit = critical_timestep(m_);  // summed in the sweep's order
   if (s_.refuse_unstable_dt && s_.dt > dt_crit) {
+    m_.contact_store.detach(sweep_.get());  // no destructor runs for a throwing constructor
     std::ostringstream msg;
     msg << "timestep dt = " << s_.dt << " s exceeds the critical timestep " << dt_crit
         << " s of this model (allowed range (0, " << dt_crit << "])";
@@ -37,16 +39,23 @@ Stepper::Stepper(Model& model, StepSettings settings, BoundarySet boundaries)
   }
 }
 
-Stepper::~Stepper() = default;
+// The model gets its histories back, and its list is again its own.
+Stepper::~Stepper() {
+  if (sweep_) m_.contact_store.detach(sweep_.get());
+}
 Stepper::Stepper(Stepper&&) noexcept = default;
 
 void Stepper::contacts_changed() { layout(); }
 
-void Stepper::layout() {
+void Stepper::lay_out_contacts() {
   std::vector<std::uint32_t> boundary_index(b_.balls.size());  // ascending (constructor)
   for (std::size_t k = 0; k < b_.balls.size(); ++k) boundary_index[k] = b_.balls[k].index;
-  sweep_->layout(m_.contacts, m_.laws, static_cast<std::uint32_t>(m_.particles.size()),
+  sweep_->layout(m_.contacts(), m_.laws, static_cast<std::uint32_t>(m_.particles.size()),
                  boundary_index);
+}
+
+void Stepper::layout() {
+  lay_out_contacts();
   held_.clear();
   x_ref_ = m_.particles.x;
   y_ref_ = m_.particles.y;
@@ -109,6 +118,14 @@ double Stepper::mean_contact_force() const { return sweep_->mean_contact_force()
 double Stepper::mean_force_ratio() const {
   const double unbalanced = mean_unbalanced_force(), contact = mean_contact_force();
   return contact == 0.0 ? 0.0 : unbalanced / contact;
+}
+
+std::vector<std::uint32_t> step_contact_order(const Model& m) {
+  if (const auto* running = m.contact_store.step_order()) return *running;
+  Contacts laid_out = m.contacts();
+  return detail::make_band_layout(laid_out, static_cast<std::uint32_t>(m.particles.size()),
+                                  detail::lane_laws(m.laws))
+      .source;
 }
 
 ForcesNow forces_now(const Model& m, const std::vector<BoundaryCondition>& conditions) {

@@ -9,6 +9,7 @@
 
 #include "bpm/scenarios/joint_compress.hpp"
 #include "bpm/analysis/fit_status.hpp"
+#include "bpm/core/stepper.hpp"
 
 namespace bpm {
 
@@ -262,9 +263,9 @@ json closure_report(const std::vector<CompressionPoint>& joint,
 
 json joint_contact_map(const Model& m) {
   const auto& p = m.particles;
-  const auto& c = m.contacts;
+  const auto& c = m.contacts();
   json active = json::array(), hard = json::array();
-  for (std::size_t k = 0; k < c.size(); ++k) {
+  for (const auto k : step_contact_order(m)) {  // the order its files have always had
     const auto* law = std::get_if<JointBilinearLaw>(&m.laws[c.law[k]]);
     if (!law) continue;
     const auto i = c.i[k], j = c.j[k];

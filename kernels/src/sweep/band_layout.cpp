@@ -11,10 +11,15 @@ namespace {
 // the next row up is a row length away (tens of balls).
 constexpr std::uint32_t kNearOffset = 8;
 
-void reorder(Contacts& c, const std::vector<std::size_t>& order) {
+void reorder(Contacts& c, std::vector<std::uint32_t>& source, const std::vector<std::size_t>& order) {
   Contacts sorted;
-  for (auto k : order) sorted.push_from(c, k);
+  std::vector<std::uint32_t> moved(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted.push_from(c, order[k]);
+    moved[k] = source[order[k]];
+  }
   c = std::move(sorted);
+  source = std::move(moved);
 }
 
 WindowGroup window_group(const Contacts& c, std::uint32_t k0, std::uint32_t n) {
@@ -94,7 +99,9 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n, const std::vector<std:
     if (is_seam(a) != is_seam(b)) return is_seam(b);
     return c.i[a] != c.i[b] ? c.i[a] < c.i[b] : c.j[a] < c.j[b];
   });
-  reorder(c, idx);
+  L.source.resize(nc);
+  std::iota(L.source.begin(), L.source.end(), 0u);
+  reorder(c, L.source, idx);
   std::uint32_t interior = 0;
   while (interior < nc && !is_seam(interior)) ++interior;
   std::vector<std::uint32_t> slot(interior);
@@ -131,7 +138,7 @@ BandLayout make_band_layout(Contacts& c, std::uint32_t n, const std::vector<std:
   std::vector<std::uint32_t> sorted_slot(interior);
   for (std::uint32_t k = 0; k < interior; ++k) sorted_slot[k] = slot[order[k]];
   for (std::uint32_t k = interior; k < nc; ++k) order.push_back(k);
-  reorder(c, order);
+  reorder(c, L.source, order);
   // 3. bands, groups, seams
   L.band_begin.assign(bands + 1, 0);
   for (std::uint32_t k = 0; k < interior; ++k) ++L.band_begin[band_of[c.i[k]] + 1];

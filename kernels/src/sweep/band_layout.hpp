@@ -55,13 +55,16 @@ struct BandLayout {
   // per band: the index into the model's laws that all its contacts use, when
   // that law may take the lane paths; kNoLaneLaw otherwise
   std::vector<std::int32_t> band_lane_law;
+  // per laid-out contact, its index in the list the layout was made from
+  std::vector<std::uint32_t> source;
 };
 inline constexpr std::int32_t kNoLaneLaw = -1;
 
 // Per law of a model's table, 1 if its flag lets the lane paths run it.
 std::vector<std::uint8_t> lane_laws(const std::vector<ContactLaw>& laws);
 
-// Reorders the contacts as described above and returns the bookkeeping.
+// Reorders the contacts as described above and returns the bookkeeping,
+// with where each contact was in c before (BandLayout::source).
 // lane_law[l] says whether law l may take the lane paths (lane_laws()).
 BandLayout make_band_layout(Contacts& c, std::uint32_t n_particles,
                             const std::vector<std::uint8_t>& lane_law);

@@ -27,6 +27,8 @@
 // threads.
 #include "sweep.hpp"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 
@@ -122,9 +124,13 @@ double band_forces(const ContactKernel& kernel, const BallArrays& balls,
 
 }  // namespace
 
-void Sweep::layout(Contacts& c, const std::vector<ContactLaw>& laws, std::uint32_t n,
-                   const std::vector<std::uint32_t>& boundary_index) {
-  L_ = make_band_layout(c, n, lane_laws(laws));
+void Sweep::layout(const Contacts& model_contacts, const std::vector<ContactLaw>& laws,
+                   std::uint32_t n, const std::vector<std::uint32_t>& boundary_index) {
+  c_ = model_contacts;
+  L_ = make_band_layout(c_, n, lane_laws(laws));
+  const Contacts& c = c_;
+  relayout_ = false;
+  pending = false;
   const std::size_t chunks = L_.chunk_begin.size() - 1;
   seam_force_.assign(4 * L_.seams.size(), 0.0);
   const std::size_t stride = (n + kWindow + 7) / 8 * 8;
@@ -153,9 +159,24 @@ void Sweep::layout(Contacts& c, const std::vector<ContactLaw>& laws, std::uint32
   paths_.single = c.size() - paths_.octet - paths_.grouped;
 }
 
+void Sweep::write_back(Contacts& to) {
+  const auto& src = L_.source;
+  // the model's list is edited only through edit_contacts(), which lays the copy out again
+  if (to.size() != src.size())
+    throw std::logic_error("the model's contact list changed size under a running stepper");
+  for (std::size_t k = 0; k < src.size(); ++k) {
+    const auto q = src[k];
+    to.shear_force[q] = c_.shear_force[k];
+    to.bonded[q] = c_.bonded[k];
+    for (int b = 0; b < kBondSlots; ++b) to.bond[b][q] = c_.bond[b][k];
+  }
+  pending = false;
+}
+
 void Sweep::forces_and_advance(Model& m, const SweepStep& s, BoundaryStep boundaries) {
   auto& p = m.particles;
-  auto& c = m.contacts;
+  auto& c = c_;
+  pending = true;  // the step changes the copy's histories
   const auto& L = L_;
   const ContactKernel kernel{p.x.data(),       p.y.data(),     p.vx.data(),
                              p.vy.data(),      p.omega.data(), p.radius.data(),

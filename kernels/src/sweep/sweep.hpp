@@ -3,9 +3,10 @@
 // docs/step_loop.md). The Stepper calls it once a step and keeps the rest
 // of the step: neighbours, time, boundaries and health checks.
 //
-// It owns the layout of the contacts (band_layout.hpp; it is stored as the
-// order of the model's contact list), the per-ball accumulators and the
-// per-chunk statistics, and chooses each band's path
+// It owns the layout of the contacts (band_layout.hpp), kept in its own copy
+// of the model's contact list, whose order it never changes (the copy is
+// the model's ContactMirror, contact_store.hpp); the per-ball accumulators
+// and the per-chunk statistics; and chooses each band's path
 // (eight-lane groups, octet groups, or contact by contact through the law
 // table) by the flag of the law its contacts use.
 #pragma once
@@ -38,15 +39,22 @@ struct BoundaryStep {
   void* owner;
 };
 
-class Sweep {
+class Sweep final : public ContactMirror {
  public:
-  // Orders c for the sweep (band_layout.hpp) and sizes the buffers.
-  // boundary_index: the boundary balls, ascending.
-  void layout(Contacts& c, const std::vector<ContactLaw>& laws, std::uint32_t n_balls,
+  // Copies the model's contacts c in the sweep's order (band_layout.hpp) and
+  // sizes the buffers. boundary_index: the boundary balls, ascending.
+  void layout(const Contacts& c, const std::vector<ContactLaw>& laws, std::uint32_t n_balls,
               const std::vector<std::uint32_t>& boundary_index);
   // Every contact force of the step, each ball's resultant stored in p.fx,
-  // p.fy and p.moment, and every ball advanced by dt.
+  // p.fy and p.moment, and every ball advanced by dt. The histories it
+  // updates are its copy's, until write_back.
   void forces_and_advance(Model& m, const SweepStep& s, BoundaryStep boundaries);
+  // ContactMirror: the histories back into the model's order; a model's
+  // list edited from outside, laid out again by the stepper before its next step.
+  void write_back(Contacts& model_contacts) override;
+  void edited() override { relayout_ = true; }
+  const std::vector<std::uint32_t>& step_order() const override { return L_.source; }
+  bool needs_layout() const { return relayout_; }
 
   // Of the last step: mean |contact force| (N) when it measured, and, when
   // it was steered, steering sum `which` (0 power, 1 |v|^2, 2 |F|^2).
@@ -56,6 +64,8 @@ class Sweep {
 
  private:
   BandLayout L_;
+  Contacts c_;  // the model's contacts in the layout's order (L_.source)
+  bool relayout_ = false;
   std::vector<double> seam_force_;  // fx, fy, mi, mj per seam
   // Per ball, the forces summed so far this step (N, N, N*m); zero between
   // steps. acc_ points into acc_storage_ (cache-line aligned, padded for the

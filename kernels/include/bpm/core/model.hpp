@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bpm/core/laws.hpp"
+#include "bpm/core/contact_store.hpp"
 #include "bpm/core/state.hpp"
 
 namespace bpm {
@@ -33,7 +34,12 @@ struct PeriodicX {
 
 struct Model {
   Particles particles;
-  Contacts contacts;
+  // The persistent contacts, read with contacts() and changed with
+  // edit_contacts(): a running stepper holds their newer histories
+  // (contact_store.hpp), and the list keeps its order.
+  ContactStore contact_store;
+  const Contacts& contacts() const { return contact_store.get(); }
+  Contacts& edit_contacts() { return contact_store.edit(); }
   GroupNames groups;
   std::vector<ContactLaw> laws;  // laws[0] is the rock
   std::vector<PairRule> pair_rules;

@@ -41,7 +41,7 @@ class PairSearch {
 // Does nothing to other models.
 void wrap_into_period(Model& m);
 
-// Rebuild model.contacts from a fresh search, keeping history. Wraps an
+// Rebuild model.contacts() from a fresh search, keeping history. Wraps an
 // x-periodic model first (wrap_into_period).
 void update_contacts(Model& m, double skin);
 

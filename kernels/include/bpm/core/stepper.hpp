@@ -90,7 +90,9 @@ class Stepper {
   double steer_force_squared() const;
   Model& model() { return m_; }
   const BoundarySet& boundaries() const { return b_; }
-  // Re-derives the layout after the contact list was changed from outside.
+  // Re-derives the layout and the neighbour references after the contact
+  // list was changed from outside. An edit through Model::edit_contacts()
+  // alone has the layout re-derived before the next step, the references kept.
   void contacts_changed();
   SweepPaths sweep_paths() const;
 
@@ -105,6 +107,7 @@ class Stepper {
   void add_steer_sums(const BoundaryBall& b, std::array<double, 3>& sums) const;
   void check_health();
   void layout();  // the sweep's order of the contacts, after a contact update
+  void lay_out_contacts();  // the sweep's copy of the model's contacts, laid out
 
   Model& m_;
   StepSettings s_;
@@ -114,8 +117,9 @@ class Stepper {
   // neighbour bookkeeping
   std::vector<double> x_ref_, y_ref_;
   double skin_ = 0.0;
-  // The contact forces and the free balls' advance, with its own buffers;
-  // its layout reorders the model's contact list (docs/step_loop.md#determinism).
+  // The contact forces and the free balls' advance, with its own buffers and
+  // its own copy of the contacts; the model's list keeps its order
+  // (bpm/core/contact_store.hpp, docs/step_loop.md#determinism).
   std::unique_ptr<detail::Sweep> sweep_;
   // statistics of the last step, for static runs
   bool measure_ = false;
@@ -124,6 +128,12 @@ class Stepper {
   Steering steer_;
   std::vector<double> steer_last_;   // fx, fy, m per boundary ball: its resultant of the step before
 };
+
+// The order in which a step sums m's contacts (indices into m.contacts()):
+// the running stepper's, or the one a stepper would lay them out in now.
+// Sums over the contacts taken in it keep the bits they had when the sweep's
+// order was the list's own (docs/step_loop.md#the-models-order-is-its-own).
+std::vector<std::uint32_t> step_contact_order(const Model& m);
 
 // The forces at a model's present positions under `conditions`: a copy of it
 // after one step of vanishing dt, which keeps that step's shear increments
