@@ -4,6 +4,8 @@
 kernels/src/scenarios/joint_compress.cpp), but only once its job runs, after the joint's
 packing, and it names the keys of the params file the pipeline generated (the wave stresses,
 for one, reach it as required_Pa). Here each limit is refused in the config's own terms.
+tests/python/test_joint_compression_tie.py holds the two codes to the same limits: each case
+just beyond a limit must be refused by both, and each case on it passed by both.
 """
 
 
