@@ -45,8 +45,6 @@ Stepper::~Stepper() {
 }
 Stepper::Stepper(Stepper&&) noexcept = default;
 
-void Stepper::contacts_changed() { layout(); }
-
 void Stepper::lay_out_contacts() {
   std::vector<std::uint32_t> boundary_index(b_.balls.size());  // ascending (constructor)
   for (std::size_t k = 0; k < b_.balls.size(); ++k) boundary_index[k] = b_.balls[k].index;

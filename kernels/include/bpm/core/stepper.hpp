@@ -88,12 +88,10 @@ class Stepper {
   double steer_power() const;
   double steer_speed_squared() const;
   double steer_force_squared() const;
+  // The model it runs on; its contacts edited from outside
+  // (Model::edit_contacts) are laid out again before the next step.
   Model& model() { return m_; }
   const BoundarySet& boundaries() const { return b_; }
-  // Re-derives the layout and the neighbour references after the contact
-  // list was changed from outside. An edit through Model::edit_contacts()
-  // alone has the layout re-derived before the next step, the references kept.
-  void contacts_changed();
   SweepPaths sweep_paths() const;
 
  private:
