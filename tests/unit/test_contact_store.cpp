@@ -102,3 +102,29 @@ TEST(ContactStore, AnEditDuringARunReachesTheNextSteps) {
   for (auto k : broken) EXPECT_EQ(edited.contacts().bonded[k], 0) << "contact " << k;
   EXPECT_FALSE(same_bytes(edited.particles.x, plain.particles.x));
 }
+
+// An edit that changes the list's length, read before the next step: the
+// sums over the contacts must not use the sweep's layout of the old list.
+// With the model's own order they equal those of a copy, which no stepper
+// runs on, and the step's order is a permutation of the new list.
+TEST(ContactStore, SumsAfterAnEditThatShortensTheListUseTheNewList) {
+  bpm::Model m = moving_bpm();
+  bpm::Stepper stepper(m, {.dt = kDt}, bpm::BoundarySet{});
+  stepper.run(10);
+  {
+    auto& c = m.edit_contacts();
+    const std::size_t half = c.size() / 2;
+    bpm::Contacts kept;
+    for (std::size_t k = 0; k < half; ++k) kept.push_from(c, k);
+    c = std::move(kept);
+  }
+  const bpm::Model copy = m;
+  EXPECT_EQ(bpm::critical_timestep(m), bpm::critical_timestep(copy));
+  auto order = bpm::step_contact_order(m);
+  std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> all(m.contacts().size());
+  for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
+  EXPECT_EQ(order, all);
+  stepper.run(10);  // and the run goes on with the shorter list
+  EXPECT_EQ(m.contacts().size(), copy.contacts().size());
+}

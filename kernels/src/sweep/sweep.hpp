@@ -53,7 +53,9 @@ class Sweep final : public ContactMirror {
   // list edited from outside, laid out again by the stepper before its next step.
   void write_back(Contacts& model_contacts) override;
   void edited() override { relayout_ = true; }
-  const std::vector<std::uint32_t>& step_order() const override { return L_.source; }
+  const std::vector<std::uint32_t>* step_order() const override {
+    return relayout_ ? nullptr : &L_.source;
+  }
   bool needs_layout() const { return relayout_; }
 
   // Of the last step: mean |contact force| (N) when it measured, and, when

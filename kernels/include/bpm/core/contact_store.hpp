@@ -26,8 +26,9 @@ class ContactMirror {
   // The model's list was edited: lay it out again before the next step.
   virtual void edited() = 0;
   // The mirror's order: the index in the model's list of its k-th contact,
-  // the order in which the step sums each ball's forces.
-  virtual const std::vector<std::uint32_t>& step_order() const = 0;
+  // the order in which the step sums each ball's forces; null while an edit
+  // of the list waits to be laid out (the order is the old list's).
+  virtual const std::vector<std::uint32_t>* step_order() const = 0;
 
  protected:
   ~ContactMirror() = default;
@@ -59,9 +60,10 @@ class ContactStore {
     if (mirror_) mirror_->edited();
     return c_;
   }
-  // The order the running stepper sums forces in, or null when none runs.
+  // The order the running stepper sums forces in, or null when none runs
+  // or the list was edited since its layout.
   const std::vector<std::uint32_t>* step_order() const {
-    return mirror_ ? &mirror_->step_order() : nullptr;
+    return mirror_ ? mirror_->step_order() : nullptr;
   }
 
   // The stepper's side: one mirror at a time; detach copies the histories back.
