@@ -1,9 +1,9 @@
 """The config check of joint.compression (pipeline/joint_compression_check.py) and compress's own
 parsing of the same limits (JointCompressParams::from_json) are two codes of one rule. Each case
-here takes one limit to just beyond it and to exactly on it: the config check must refuse the
-first and pass the second, and `compress`, given the parameters the pipeline generates from the
-same config, must refuse the first naming its own key and pass the second. So a limit changed in
-one code and not in the other fails here.
+here takes one limit to just beyond it and (but for one, see CASES) to exactly on it: the config
+check must refuse the first and pass the second, and `compress`, given the parameters the
+pipeline generates from the same config, must refuse the first naming its own key and pass the
+second. So a limit changed in one code and not in the other fails here.
 
 compress parses the compression before the joint: a joint section holding only an unknown key
 stops every run right after the compression was accepted, so no run goes further, and a tiny
@@ -25,9 +25,11 @@ PAPER = yaml.safe_load((REPO / "configs" / "paper.yaml").read_text())
 MARKER = "key_that_stops_the_joint_section"
 C = "compression."
 
-# (config changes beyond the limit, config changes on it, compress's name of the key)
+# (config changes beyond the limit, config changes on it, compress's name of the key). On the
+# limit stress_max = stress_min the study's wave stresses (1 to 120 MPa) would be refused first,
+# so that case has no "on" side (None); the one above 1e10 has.
 CASES = {
-    "stress_max below stress_min": ({C + "stress_max_Pa": 4.0e5}, {}, "stress_max_Pa"),
+    "stress_max below stress_min": ({C + "stress_max_Pa": 4.0e5}, None, "stress_max_Pa"),
     "stress_max above 1e10": ({C + "stress_max_Pa": 1.1e10}, {C + "stress_max_Pa": 1.0e10},
                               "stress_max_Pa"),
     "a wave stress above stress_max": (
@@ -109,6 +111,8 @@ def test_config_check_and_compress_draw_each_limit_alike(case, tiny_state, tmp_p
         study_params.check_consistency(joint_config(beyond))
     refusal = run_compress(joint_config(beyond), tiny_state, tmp_path)
     assert f"parameter '{cpp_key}" in refusal and MARKER not in refusal, refusal
+    if on is None:
+        return
     study_params.check_consistency(joint_config(on))
     passed = run_compress(joint_config(on), tiny_state, tmp_path)
     assert MARKER in passed, passed
