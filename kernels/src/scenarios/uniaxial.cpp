@@ -75,8 +75,11 @@ json run_uniaxial(Model& m, const UniaxialParams& p) {
   predictor.record(m, 0.0);
   for (std::size_t k = 0; k < p.stresses.size(); ++k) {
     const double sigma = p.stresses[k];
-    BoundaryCondition bot{.group = "bottom", .fixed = kDofX | kDofY | kDofRot};
-    BoundaryCondition tp{.group = "top", .fixed = kDofX | kDofRot};
+    BoundaryCondition bot, tp;
+    bot.group = "bottom";
+    bot.fixed = kDofX | kDofY | kDofRot;
+    tp.group = "top";
+    tp.fixed = kDofX | kDofRot;
     tp.stress_y = -sigma;  // downward
     tp.bf_depth = bf_top;
     Stepper s(m, static_step_settings(p.relax.damping), build_boundaries(m, {bot, tp}));
