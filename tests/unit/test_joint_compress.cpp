@@ -120,19 +120,26 @@ TEST(JointCompression, BandisFitAndLocalTangentOnAnExactHyperbola) {
   }
 }
 
-TEST(JointCompression, RequiredStatesAreRelaxedTighter) {
+// The required (wave) states, and the first state, from which every closure
+// is measured (docs/joint_static.md#the-closures-zero), are relaxed to the
+// required ratio; the others stop at the usual one.
+TEST(JointCompression, RequiredStatesAndTheClosuresZeroAreRelaxedTighter) {
   auto m = small_rock();
   auto j = test_params()["compression"];
   j["n_increments"] = 2;
   j["required_Pa"] = {1e6};
+  // three decades apart, so that a usual state does not pass the tight ratio by chance
+  j["equilibrium_ratio"] = 1e-3;
+  j["required_equilibrium_ratio"] = 1e-6;
   const auto p = bpm::JointCompressParams::from_json(j);
   EXPECT_TRUE(p.is_required(1e6));
   EXPECT_FALSE(p.is_required(0.5e6));
   const auto pts = bpm::compress_normal(m, p);
   ASSERT_EQ(pts.size(), 3u);
-  EXPECT_LT(pts[0].relax.ratio, 1e-4);
-  EXPECT_GE(pts[0].relax.ratio, 1e-5);  // 0.5 MPa: not required, stops at the usual ratio
-  EXPECT_LT(pts[1].relax.ratio, 1e-5);  // 1 MPa: required
+  EXPECT_LT(pts[0].relax.ratio, 1e-6);  // 0.5 MPa: the closure's zero
+  EXPECT_LT(pts[1].relax.ratio, 1e-6);  // 1 MPa: required
+  EXPECT_LT(pts[2].relax.ratio, 1e-3);  // 120 MPa: neither, stops at the usual ratio
+  EXPECT_GE(pts[2].relax.ratio, 1e-6);
 }
 
 TEST(JointCompression, BadScheduleIsRefused) {

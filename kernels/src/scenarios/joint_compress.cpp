@@ -154,7 +154,11 @@ std::vector<CompressionPoint> compress_normal(Model& m, const JointCompressParam
     CompressionPoint pt;
     pt.stress = stress;
     RelaxSettings settings = jp.relax;
-    if (jp.is_required(stress)) settings.ratio = jp.required_ratio;
+    // every closure is measured from the first state, so its equilibrium
+    // error is in each of them: it is relaxed as tightly as the required ones
+    // (docs/joint_static.md#the-closures-zero)
+    if (jp.is_required(stress) || stress == jp.stresses.front())
+      settings.ratio = std::min(settings.ratio, jp.required_ratio);
     // the scale is the increment's own load: a small step after a tightly
     // relaxed state leaves a mean unbalanced force, averaged over every ball,
     // below a ratio of the whole stress before anything has moved

@@ -9,7 +9,9 @@ namespace bpm {
 void WaveRecord::start(Traces& t, double dt, long n_steps, bool shear) const {
   for (std::size_t k = 0; k < balls.size(); ++k)
     for (std::size_t c = 0; c < balls[k].size(); ++c) {
-      const std::string base = "s" + std::to_string(k) + "p" + std::to_string(c);
+      // appended, not "s" + ...: GCC 12 warns falsely (-Wrestrict) on that operator+
+      std::string base = "s";
+      base += std::to_string(k) + "p" + std::to_string(c);
       t.names.push_back(base + "_vy");
       t.names.push_back(base + "_vx");
     }
