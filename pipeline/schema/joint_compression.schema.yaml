@@ -36,8 +36,10 @@ properties:
     maximum: 0.1
     default: 0.0001
   required_equilibrium_ratio:
-    description: 'Equilibrium ratio at the required (wave) stresses, at most equilibrium_ratio:
-      a tighter static state shortens the wave runs'' quiet transition (JointCompressParams).'
+    description: 'Equilibrium ratio at the required (wave) stresses and at stress_min, at most
+      equilibrium_ratio: a tighter static state shortens the wave runs'' quiet transition, and
+      every closure is measured from the stress_min state (JointCompressParams,
+      docs/joint_static.md#the-closures-zero).'
     unit: '1'
     type: number
     minimum: 1.0e-09

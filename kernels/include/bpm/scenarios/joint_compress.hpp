@@ -38,6 +38,8 @@ struct JointCompressParams {
   // joint_dynamic.hpp then pays for it. Measured on the 45k-ball specimen at
   // 120 MPa: from R = 1e-4 the transition takes 30,000 steps, from 1e-5
   // 20,000, and relaxing from 1e-4 to 1e-5 costs 5,600 static steps.
+  // The first stress, the closure's zero, takes it too (when tighter than
+  // relax.ratio; docs/joint_static.md#the-closures-zero).
   double required_ratio = 1e-4;
   // Pa, 0 for none (key required_balance_Pa): at the required stresses the
   // held bottom must also carry the applied load to within this stress over
